@@ -1,0 +1,1 @@
+"""Knowledge base: data model, temporal graph, facts for the solver, persistence, fusion."""

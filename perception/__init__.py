@@ -1,0 +1,1 @@
+"""Perception: record types, readers, detectors, calibration, simulator and renderer."""

@@ -1,0 +1,1 @@
+"""Queries: the query language, answers with explanations, harnesses and the CLI."""
