@@ -33,12 +33,21 @@ def cli(verbose: int) -> None:
     logging.basicConfig(level=level, format="%(levelname)s %(name)s: %(message)s", stream=sys.stderr)
 
 
-def _attach() -> None:
-    """Attach the command modules of each area to :data:`cli`."""
-    from queries import cli_core
+@click.group()
+def bench() -> None:
+    """Benchmarks and experiment harnesses (results as JSON with --json)."""
 
-    for command in cli_core.COMMANDS:
-        cli.add_command(command)
+
+def _attach() -> None:
+    """Attach the command modules of each area to :data:`cli` (idempotent)."""
+    from queries import cli_core, cli_exp2, cli_fusion, cli_perception, cli_sim, cli_stories
+
+    for module in (cli_core, cli_stories, cli_sim, cli_fusion, cli_perception, cli_exp2):
+        for command in module.COMMANDS:
+            cli.add_command(command)
+        for command in module.BENCH_COMMANDS:
+            bench.add_command(command)
+    cli.add_command(bench)
 
 
 def main(argv: list[str] | None = None) -> int:
