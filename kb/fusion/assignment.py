@@ -1,0 +1,160 @@
+"""MAP identity resolution of one view and frame: a padded Kuhn-Munkres assignment.
+
+The pairwise energy matrix (N entities x M proposals) is padded, the way
+py-motmetrics' ``id_global_assignment`` does, so that "entity missed" and "proposal
+is a new entity" are explicit, priced choices::
+
+                 M proposals        N "missed" columns
+    N entities [ cost (N, M)      | diag(missed_cost), inf off-diagonal ]
+    M "new"    [ diag(new_cost),  | 0                                   ]
+               [ inf off-diagonal |                                     ]
+
+A forbidden pair is ``np.inf``; NaN is rejected. Infinite entries are replaced by a
+finite "big" value larger than any feasible total before
+``scipy.optimize.linear_sum_assignment`` runs, so an all-``inf`` row or column never
+makes scipy raise; a solution that needs a big entry is infeasible and raises
+:class:`kb.errors.IdentityResolutionError`.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+
+import numpy as np
+import scipy as sp
+
+from kb.errors import IdentityResolutionError
+
+log = logging.getLogger(__name__)
+
+__all__ = ["Assignment", "resolve_identities"]
+
+
+@dataclass(frozen=True, slots=True)
+class Assignment:
+    """The optimal assignment of one view and frame.
+
+    Attributes
+    ----------
+    pairs : numpy.ndarray
+        (K, 2) int64 ``(entity, proposal)`` index pairs, sorted by entity.
+    cost : float
+        Total energy: matched pairs + missed entities + new entities.
+    unmatched_entities : numpy.ndarray
+        (N - K,) int64 entity indices left without a proposal (missed).
+    unmatched_proposals : numpy.ndarray
+        (M - K,) int64 proposal indices explained by new entities.
+    """
+
+    pairs: np.ndarray
+    cost: float
+    unmatched_entities: np.ndarray
+    unmatched_proposals: np.ndarray
+
+
+def _as_prices(value: float | np.ndarray, n: int, name: str) -> np.ndarray:
+    prices = np.broadcast_to(np.asarray(value, dtype=np.float64), (n,)).copy()
+    if np.isnan(prices).any():
+        msg = f"resolve_identities: {name} contains NaN; expected finite prices or inf"
+        raise IdentityResolutionError(msg)
+    return prices
+
+
+def _padded(cost: np.ndarray, missed: np.ndarray, new: np.ndarray) -> np.ndarray:
+    n, m = cost.shape
+    padded = np.full((n + m, m + n), np.inf)
+    padded[:n, :m] = cost
+    padded[np.arange(n), m + np.arange(n)] = missed
+    padded[n + np.arange(m), np.arange(m)] = new
+    padded[n:, m:] = 0.0
+    return padded
+
+
+def _describe(where: str, entity_ids: np.ndarray, proposal_ids: np.ndarray) -> str:
+    return (
+        f"{where}: no feasible assignment; entities {entity_ids.tolist()} cannot be missed "
+        f"and proposals {proposal_ids.tolist()} cannot be new, yet every pair between them "
+        "is forbidden (inf); expected a finite missed_cost or new_cost, or a finite pair"
+    )
+
+
+def resolve_identities(
+    cost: np.ndarray,
+    missed_cost: float | np.ndarray,
+    new_cost: float | np.ndarray,
+    *,
+    view: int = 0,
+    frame: int = 0,
+    entity_ids: np.ndarray | None = None,
+    proposal_ids: np.ndarray | None = None,
+) -> Assignment:
+    """Solve the padded assignment of N entities to M proposals of one view and frame.
+
+    Parameters
+    ----------
+    cost : numpy.ndarray
+        (N, M) float pairwise energies; ``np.inf`` forbids a pair; NaN is an error.
+    missed_cost : float or numpy.ndarray
+        Scalar or (N,) price of leaving each entity unmatched (``inf`` = must match).
+    new_cost : float or numpy.ndarray
+        Scalar or (M,) price of explaining each proposal by a new entity.
+    view, frame : int
+        Where the problem comes from, for error messages.
+    entity_ids, proposal_ids : numpy.ndarray, optional
+        (N,) and (M,) identifiers named in error messages (default: the indices).
+
+    Returns
+    -------
+    Assignment
+
+    Raises
+    ------
+    IdentityResolutionError
+        If ``cost`` holds NaN or no assignment has finite total energy.
+
+    Examples
+    --------
+    >>> a = resolve_identities(np.array([[1.0, np.inf], [np.inf, 9.0]]), 3.0, 2.0)
+    >>> a.pairs.tolist(), a.cost, a.unmatched_entities.tolist(), a.unmatched_proposals.tolist()
+    ([[0, 0]], 6.0, [1], [1])
+    """
+    cost = np.asarray(cost, dtype=np.float64)
+    where = f"view {view} frame {frame}"
+    if cost.ndim != 2:
+        msg = f"{where}: cost matrix has shape {cost.shape}; expected (N, M)"
+        raise IdentityResolutionError(msg)
+    if np.isnan(cost).any():
+        rows, cols = np.nonzero(np.isnan(cost))
+        at = list(zip(rows.tolist(), cols.tolist(), strict=True))[:5]
+        msg = f"{where}: cost matrix holds NaN at (entity, proposal) {at}; use inf to forbid a pair"
+        raise IdentityResolutionError(msg)
+    n, m = cost.shape
+    missed = _as_prices(missed_cost, n, "missed_cost")
+    padded = _padded(cost, missed, _as_prices(new_cost, m, "new_cost"))
+    finite = np.isfinite(padded)
+    big = 1.0 + 2.0 * float(np.abs(padded[finite]).sum())
+    rows, cols = sp.optimize.linear_sum_assignment(np.where(finite, padded, big))
+    if not finite[rows, cols].all():
+        bad = ~finite[rows, cols]
+        ent = rows[bad & (rows < n)]
+        prop = cols[bad & (cols < m)]
+        ent_ids = np.arange(n) if entity_ids is None else np.asarray(entity_ids)
+        prop_ids = np.arange(m) if proposal_ids is None else np.asarray(proposal_ids)
+        raise IdentityResolutionError(_describe(where, ent_ids[ent], prop_ids[prop]))
+    return _collect(rows, cols, padded, n, m)
+
+
+def _collect(rows: np.ndarray, cols: np.ndarray, padded: np.ndarray, n: int, m: int) -> Assignment:
+    real = (rows < n) & (cols < m)
+    pairs = np.column_stack([rows[real], cols[real]]).astype(np.int64)
+    matched_e = np.zeros(n, dtype=bool)
+    matched_e[pairs[:, 0]] = True
+    matched_p = np.zeros(m, dtype=bool)
+    matched_p[pairs[:, 1]] = True
+    return Assignment(
+        pairs=pairs,
+        cost=float(padded[rows, cols].sum()),
+        unmatched_entities=np.flatnonzero(~matched_e),
+        unmatched_proposals=np.flatnonzero(~matched_p),
+    )

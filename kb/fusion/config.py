@@ -1,0 +1,99 @@
+"""Frozen configuration of the fusion step: energy weights, thresholds, assignment prices.
+
+The weights are our extension of the paper (which sums the terms unweighted); every
+weight defaults to 1 so that the default configuration is the paper's objective. The
+state-transition probabilities of E_ST are learned from training scenes by
+:func:`fit_transition_probabilities`, never from evaluation scenes.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from kb.errors import BeliefKBError
+
+log = logging.getLogger(__name__)
+
+__all__ = ["EnergyWeights", "FusionConfig", "fit_transition_probabilities"]
+
+
+@dataclass(frozen=True, slots=True)
+class EnergyWeights:
+    """One weight per energy term (default 1 = the paper's unweighted sum)."""
+
+    motion: float = 1.0
+    transition: float = 1.0
+    appearance: float = 1.0
+    spatial: float = 1.0
+    attribute: float = 1.0
+    detection: float = 1.0
+    classification: float = 1.0
+
+
+def _default_transition() -> np.ndarray:
+    # p[u, v] = p(free at t+1 = v | free at t = u); a neutral prior until fitted.
+    return np.array([[0.5, 0.5], [0.5, 0.5]])
+
+
+@dataclass(frozen=True, slots=True)
+class FusionConfig:
+    """Parameters of the per-frame MAP assignment.
+
+    Attributes
+    ----------
+    weights : EnergyWeights
+        Weights of the energy terms.
+    tau : float
+        Speed threshold of E_L, metres per frame.
+    new_entity_cost : float
+        Energy of explaining a proposal by a new entity (birth), added to its E_D.
+    missed_cost : float
+        Energy of an entity having no proposal in a view where it should be visible.
+    gate : float
+        Pairs whose energy exceeds this are forbidden (``inf``) before assignment.
+    transition : numpy.ndarray
+        (2, 2) state-transition probabilities of E_ST (see :func:`fit_transition_probabilities`).
+    """
+
+    weights: EnergyWeights = field(default_factory=EnergyWeights)
+    tau: float = 0.25
+    new_entity_cost: float = 4.0
+    missed_cost: float = 2.0
+    gate: float = 6.0
+    transition: np.ndarray = field(default_factory=_default_transition)
+
+
+def fit_transition_probabilities(sequences: Iterable[np.ndarray], alpha: float = 1.0) -> np.ndarray:
+    """Learn p(free at t+1 | free at t) of E_ST from training state sequences.
+
+    Parameters
+    ----------
+    sequences : iterable of numpy.ndarray
+        Each a (T,) int holder-index sequence of one object (0 = free, j = held by j).
+    alpha : float
+        Additive (Laplace) smoothing count per cell.
+
+    Returns
+    -------
+    numpy.ndarray
+        (2, 2) float64, ``p[u, v]`` with u, v = 1 for free, 0 for held; rows sum to 1.
+
+    Examples
+    --------
+    >>> fit_transition_probabilities([np.array([0, 0, 0, 1, 1, 0])], alpha=0.0)
+    array([[0.5       , 0.5       ],
+           [0.33333333, 0.66666667]])
+    """
+    counts = np.full((2, 2), float(alpha))
+    for seq in sequences:
+        free = (np.asarray(seq) == 0).astype(np.int64)
+        np.add.at(counts, (free[:-1], free[1:]), 1.0)
+    rows = counts.sum(axis=1, keepdims=True)
+    if np.any(rows == 0):
+        msg = "fit_transition_probabilities: no transitions from one of the states; pass alpha > 0"
+        raise BeliefKBError(msg)
+    return counts / rows

@@ -1,0 +1,91 @@
+"""Padded Kuhn-Munkres assignment: brute-force optimum, invariance, infeasibility."""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import pytest
+
+from kb.errors import IdentityResolutionError
+from kb.fusion.assignment import resolve_identities
+
+
+def brute_force(cost, missed, new):
+    """Best total over every partial injection entities -> proposals (the oracle)."""
+    n, m = cost.shape
+    best = np.inf
+    for k in range(min(n, m) + 1):
+        for ents in itertools.combinations(range(n), k):
+            for props in itertools.permutations(range(m), k):
+                total = sum(cost[e, p] for e, p in zip(ents, props, strict=True))
+                total += sum(missed[e] for e in range(n) if e not in ents)
+                total += sum(new[p] for p in range(m) if p not in props)
+                best = min(best, total)
+    return best
+
+
+def random_problem(seed):
+    rng = np.random.default_rng(seed)
+    n, m = rng.integers(0, 4, size=2) + rng.integers(0, 3, size=2)
+    n, m = int(min(n, 6)), int(min(m, 6))
+    cost = rng.normal(2.0, 1.5, size=(n, m))
+    cost[rng.random((n, m)) < 0.3] = np.inf
+    missed = rng.uniform(0.5, 4.0, size=n)
+    new = rng.uniform(0.5, 4.0, size=m)
+    return cost, missed, new
+
+
+@pytest.mark.parametrize("seed", range(50))
+def test_matches_brute_force_optimum(seed):
+    cost, missed, new = random_problem(seed)
+    result = resolve_identities(cost, missed, new)
+    assert result.cost == pytest.approx(brute_force(cost, missed, new))
+    # the reported cost is the cost of the reported pairs
+    e, p = result.pairs.T if len(result.pairs) else (np.array([], int), np.array([], int))
+    recomputed = cost[e, p].sum() + missed[result.unmatched_entities].sum()
+    recomputed += new[result.unmatched_proposals].sum()
+    assert result.cost == pytest.approx(recomputed)
+    assert np.isfinite(cost[e, p]).all()
+
+
+@pytest.mark.parametrize("seed", range(50))
+def test_permuting_entities_permutes_the_solution(seed):
+    cost, missed, new = random_problem(seed)
+    perm = np.random.default_rng(100 + seed).permutation(cost.shape[0])
+    base = resolve_identities(cost, missed, new)
+    permuted = resolve_identities(cost[perm], missed[perm], new)
+    assert permuted.cost == pytest.approx(base.cost)
+
+
+def test_all_inf_rows_and_columns_do_not_raise():
+    cost = np.full((3, 2), np.inf)
+    result = resolve_identities(cost, 1.0, 2.0)
+    assert result.pairs.shape == (0, 2)
+    assert result.cost == pytest.approx(3 * 1.0 + 2 * 2.0)
+    assert result.unmatched_entities.tolist() == [0, 1, 2]
+
+
+def test_empty_problem():
+    result = resolve_identities(np.zeros((0, 0)), 1.0, 1.0)
+    assert result.cost == 0.0
+    assert result.pairs.shape == (0, 2)
+
+
+def test_infeasible_names_view_frame_and_ids():
+    cost = np.array([[np.inf, 1.0], [np.inf, np.inf]])
+    with pytest.raises(IdentityResolutionError, match=r"view 3 frame 17: .*entities \[11\]"):
+        resolve_identities(
+            cost, np.array([1.0, np.inf]), 1.0, view=3, frame=17, entity_ids=np.array([10, 11])
+        )
+
+
+def test_nan_is_rejected():
+    with pytest.raises(IdentityResolutionError, match=r"NaN at \(entity, proposal\) \[\(0, 1\)\]"):
+        resolve_identities(np.array([[0.0, np.nan]]), 1.0, 1.0)
+
+
+def test_prefers_new_entity_when_pair_too_expensive():
+    result = resolve_identities(np.array([[10.0]]), 1.0, 2.0)
+    assert result.pairs.shape == (0, 2)
+    assert result.cost == pytest.approx(3.0)
