@@ -10,6 +10,7 @@ import pytest
 import kb.fusion.assignment
 import kb.fusion.config
 import kb.fusion.energies
+import kb.tracking
 from kb.fusion.config import EnergyWeights
 from kb.fusion.energies import (
     EnergyTerms,
@@ -26,7 +27,9 @@ from kb.fusion.energies import (
 )
 
 
-@pytest.mark.parametrize("module", [kb.fusion.energies, kb.fusion.assignment, kb.fusion.config])
+@pytest.mark.parametrize(
+    "module", [kb.fusion.energies, kb.fusion.assignment, kb.fusion.config, kb.tracking]
+)
 def test_doctests(module):
     result = doctest.testmod(module, optionflags=doctest.NORMALIZE_WHITESPACE)
     assert result.attempted > 0

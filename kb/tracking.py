@@ -1,0 +1,270 @@
+"""Single-view tracker: the robot parse graph of one view, standing alone.
+
+Each frame, the boxes of the view's tracks are predicted by a constant-velocity Kalman
+filter (:mod:`kb.fusion.kalman`) and the detections are assigned to them by the padded
+Kuhn-Munkres assignment of :mod:`kb.fusion.assignment`, with the pair energy
+``1 - IoU`` (the image-plane form of the spatial term; there is no appearance feature in
+MOTChallenge detections) and priced "missed" / "new" choices. Association runs in two
+stages by detection score (after ByteTrack, Zhang et al., ECCV 2022): confident
+detections first, against all tracks, including lost ones kept for ``max_lost``
+frames; then low-score detections, against the tracks still unmatched that were seen in
+the previous frame. A track is born from an unmatched confident detection and is
+reported only once it has ``min_hits`` matches, from its first frame on (the output is
+written once the whole file is read, so the first frames are kept). Gaps of at most
+``max_gap`` frames inside a track are filled by linear interpolation.
+
+Default parameters are ByteTrack's published defaults, not values fitted to any
+sequence (see ``docs/fusion.md``).
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+
+import numpy as np
+
+from kb.fusion import kalman
+from kb.fusion.assignment import resolve_identities
+from kb.fusion.motfile import MotBoxes
+
+log = logging.getLogger(__name__)
+
+__all__ = ["TrackerConfig", "iou_matrix", "track"]
+
+
+@dataclass(frozen=True, slots=True)
+class TrackerConfig:
+    """Parameters of :func:`track` (ByteTrack's defaults).
+
+    Attributes
+    ----------
+    high_score, low_score : float
+        Detections with ``score >= high_score`` go to the first stage; those in
+        ``[low_score, high_score)`` to the second; lower ones are dropped.
+    birth_score : float
+        Minimum score of an unmatched detection that starts a track.
+    max_cost_high, max_cost_low, max_cost_tentative : float
+        Largest ``1 - IoU`` accepted in the first stage, the second stage, and between
+        tentative tracks and the remaining confident detections.
+    min_hits : int
+        Matches needed before a track is reported.
+    max_lost : int
+        Frames a lost track is kept for re-identification.
+    max_gap : int
+        Longest gap (frames) filled by interpolation; 0 disables it.
+    backfill : bool
+        Report a confirmed track from its first frame (True) or from its ``min_hits``-th.
+    detection_boxes : bool
+        Report the matched detection's box (True) or the Kalman posterior (False).
+    fuse_score : bool
+        First-stage pair energy ``1 - IoU * score`` instead of ``1 - IoU`` (ByteTrack's
+        default outside MOT20): a less confident detection must overlap more.
+    """
+
+    high_score: float = 0.5
+    low_score: float = 0.1
+    birth_score: float = 0.6
+    max_cost_high: float = 0.8
+    max_cost_low: float = 0.5
+    max_cost_tentative: float = 0.7
+    min_hits: int = 2
+    max_lost: int = 30
+    max_gap: int = 20
+    backfill: bool = True
+    detection_boxes: bool = False
+    fuse_score: bool = True
+
+
+def iou_matrix(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """IoU of (N, 4) and (M, 4) ``x, y, w, h`` boxes -> (N, M) float64 in [0, 1].
+
+    >>> iou_matrix(np.array([[0.0, 0.0, 2.0, 2.0]]), np.array([[1.0, 0.0, 2.0, 2.0]]))
+    array([[0.33333333]])
+    """
+    ax2, ay2 = a[:, None, 0] + a[:, None, 2], a[:, None, 1] + a[:, None, 3]
+    bx2, by2 = b[None, :, 0] + b[None, :, 2], b[None, :, 1] + b[None, :, 3]
+    iw = np.minimum(ax2, bx2) - np.maximum(a[:, None, 0], b[None, :, 0])
+    ih = np.minimum(ay2, by2) - np.maximum(a[:, None, 1], b[None, :, 1])
+    inter = np.maximum(iw, 0.0) * np.maximum(ih, 0.0)
+    union = (a[:, 2] * a[:, 3])[:, None] + (b[:, 2] * b[:, 3])[None, :] - inter
+    return inter / np.maximum(union, 1e-12)
+
+
+def _match(
+    track_box: np.ndarray, det_box: np.ndarray, max_cost: float, frame: int, score=None
+) -> np.ndarray:
+    """(K, 2) ``(track, detection)`` pairs with ``1 - IoU [* score] <= max_cost``, least total."""
+    if len(track_box) == 0 or len(det_box) == 0:
+        return np.empty((0, 2), dtype=np.int64)
+    similarity = iou_matrix(track_box, det_box)
+    cost = 1.0 - (similarity if score is None else similarity * score[None, :])
+    cost[cost > max_cost] = np.inf
+    # a pair is worth taking when cheaper than missing the track and starting a new one
+    return resolve_identities(cost, max_cost / 2, max_cost / 2, frame=frame).pairs
+
+
+class _Tracks:
+    """Struct of arrays over the live tracks of one view."""
+
+    def __init__(self) -> None:
+        self.mean = np.zeros((0, 8))
+        self.cov = np.zeros((0, 8, 8))
+        self.key = np.zeros(0, dtype=np.int64)
+        self.hits = np.zeros(0, dtype=np.int64)
+        self.lost = np.zeros(0, dtype=np.int64)  # frames since the last match
+        self.next_key = 0
+
+    def keep(self, mask: np.ndarray) -> None:
+        self.mean, self.cov, self.key = self.mean[mask], self.cov[mask], self.key[mask]
+        self.hits, self.lost = self.hits[mask], self.lost[mask]
+
+    def add(self, xyah: np.ndarray) -> np.ndarray:
+        mean, cov = kalman.initiate(xyah)
+        keys = self.next_key + np.arange(len(xyah))
+        self.next_key += len(xyah)
+        self.mean, self.cov = np.concatenate([self.mean, mean]), np.concatenate([self.cov, cov])
+        self.key = np.concatenate([self.key, keys])
+        self.hits = np.concatenate([self.hits, np.ones(len(xyah), dtype=np.int64)])
+        self.lost = np.concatenate([self.lost, np.zeros(len(xyah), dtype=np.int64)])
+        return keys
+
+
+def _associate(tracks: _Tracks, box: np.ndarray, score: np.ndarray, cfg: TrackerConfig, frame: int):
+    """Three matching passes; returns (track index, detection index) pairs and unmatched dets."""
+    pred = kalman.to_xywh(tracks.mean)
+    confirmed = tracks.hits >= cfg.min_hits
+    is_high = score >= cfg.high_score
+    free_t = np.ones(len(pred), dtype=bool)
+    free_d = np.ones(len(box), dtype=bool)
+    passes = (
+        (confirmed, is_high, cfg.max_cost_high, cfg.fuse_score),
+        (
+            confirmed & (tracks.lost <= 1),
+            ~is_high & (score >= cfg.low_score),
+            cfg.max_cost_low,
+            False,
+        ),
+        (~confirmed, is_high, cfg.max_cost_tentative, False),
+    )
+    pairs = []
+    for track_mask, det_mask, max_cost, fuse in passes:
+        t_idx = np.flatnonzero(track_mask & free_t)
+        d_idx = np.flatnonzero(det_mask & free_d)
+        m = _match(pred[t_idx], box[d_idx], max_cost, frame, score[d_idx] if fuse else None)
+        t_sel, d_sel = t_idx[m[:, 0]], d_idx[m[:, 1]]
+        free_t[t_sel] = False
+        free_d[d_sel] = False
+        pairs.append(np.stack([t_sel, d_sel], axis=1))
+    return np.concatenate(pairs), np.flatnonzero(free_d & is_high)
+
+
+def _step(tracks: _Tracks, box: np.ndarray, score: np.ndarray, cfg: TrackerConfig, frame: int):
+    """One frame; returns (keys, boxes, scores) of the tracks matched in this frame."""
+    if len(tracks.key):
+        lost = tracks.lost > 0
+        tracks.mean[lost, 7] = 0.0  # a lost track keeps its height (ByteTrack)
+        tracks.mean, tracks.cov = kalman.predict(tracks.mean, tracks.cov)
+    pairs, unmatched = _associate(tracks, box, score, cfg, frame)
+    t, d = pairs[:, 0], pairs[:, 1]
+    tracks.mean[t], tracks.cov[t] = kalman.update(
+        tracks.mean[t], tracks.cov[t], kalman.to_xyah(box[d])
+    )
+    tracks.hits[t] += 1
+    tracks.lost += 1
+    tracks.lost[t] = 0
+    out_box = box[d] if cfg.detection_boxes else kalman.to_xywh(tracks.mean[t])
+    out_keys, out_score = tracks.key[t], score[d]
+    tentative = tracks.hits < cfg.min_hits
+    tracks.keep(~((tentative & (tracks.lost > 0)) | (tracks.lost > cfg.max_lost)))
+    born = unmatched[score[unmatched] >= cfg.birth_score]
+    keys = tracks.add(kalman.to_xyah(box[born]))
+    return (
+        np.concatenate([out_keys, keys]),
+        np.concatenate([out_box, box[born]]),
+        np.concatenate([out_score, score[born]]),
+    )
+
+
+def _interpolate(frame: np.ndarray, ident: np.ndarray, box: np.ndarray, max_gap: int):
+    """Fill gaps of at most ``max_gap`` frames inside each track by linear interpolation."""
+    new_f, new_i, new_b = [], [], []
+    order = np.lexsort((frame, ident))
+    f, i, b = frame[order], ident[order], box[order]
+    gap = (i[1:] == i[:-1]) & (f[1:] - f[:-1] > 1) & (f[1:] - f[:-1] <= max_gap + 1)
+    for k in np.flatnonzero(gap):
+        steps = np.arange(f[k] + 1, f[k + 1])
+        w = ((steps - f[k]) / (f[k + 1] - f[k]))[:, None]
+        new_f.append(steps)
+        new_i.append(np.full(len(steps), i[k]))
+        new_b.append((1 - w) * b[k] + w * b[k + 1])
+    if not new_f:
+        return frame, ident, box, np.zeros(len(frame), dtype=bool)
+    filled = np.concatenate(new_f)
+    return (
+        np.concatenate([frame, filled]),
+        np.concatenate([ident, np.concatenate(new_i)]),
+        np.concatenate([box, np.concatenate(new_b)]),
+        np.concatenate([np.zeros(len(frame), dtype=bool), np.ones(len(filled), dtype=bool)]),
+    )
+
+
+def track(detections: MotBoxes, config: TrackerConfig | None = None) -> MotBoxes:
+    """Track the detections of one view; returns tracks with ids 1, 2, ... (first seen first).
+
+    Parameters
+    ----------
+    detections : MotBoxes
+        Detections of one view (0-based frames; identities ignored).
+    config : TrackerConfig, optional
+        Parameters (default: ByteTrack's defaults).
+
+    Returns
+    -------
+    MotBoxes
+        One row per reported track box; interpolated boxes have score 0.
+    """
+    cfg = config or TrackerConfig()
+    order = np.argsort(detections.frame, kind="stable")
+    frame, box, score = detections.frame[order], detections.box[order], detections.score[order]
+    n_frames = detections.n_frames
+    bounds = np.searchsorted(frame, np.arange(n_frames + 1))
+    tracks = _Tracks()
+    rows_f, rows_k, rows_b, rows_s = [], [], [], []
+    for f in range(n_frames):
+        sl = slice(bounds[f], bounds[f + 1])
+        keys, out_box, out_score = _step(tracks, box[sl], score[sl], cfg, f)
+        rows_f.append(np.full(len(keys), f))
+        rows_k.append(keys)
+        rows_b.append(out_box)
+        rows_s.append(out_score)
+    return _report(rows_f, rows_k, rows_b, rows_s, cfg)
+
+
+def _report(rows_f, rows_k, rows_b, rows_s, cfg: TrackerConfig) -> MotBoxes:
+    """Keep tracks with ``min_hits`` matches, renumber them, fill gaps."""
+    empty = MotBoxes(np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros((0, 4)), np.zeros(0))
+    if not rows_f:
+        return empty
+    frame, key = np.concatenate(rows_f), np.concatenate(rows_k)
+    box, score = np.concatenate(rows_b).reshape(-1, 4), np.concatenate(rows_s)
+    hits = np.bincount(key, minlength=1) if len(key) else np.zeros(1, np.int64)
+    keep = hits[key] >= cfg.min_hits
+    if not cfg.backfill:
+        order = np.lexsort((frame, key))
+        nth = np.empty(len(key), dtype=np.int64)
+        starts = np.searchsorted(key[order], key[order])
+        nth[order] = np.arange(len(key)) - starts
+        keep &= nth >= cfg.min_hits - 1
+    frame, key, box, score = frame[keep], key[keep], box[keep], score[keep]
+    if len(key) == 0:
+        return empty
+    _, first = np.unique(key, return_index=True)
+    rank = np.empty(key.max() + 1, dtype=np.int64)
+    rank[key[np.sort(first)]] = np.arange(1, len(first) + 1)
+    ident = rank[key]
+    if cfg.max_gap > 0:
+        frame, ident, box, filled = _interpolate(frame, ident, box, cfg.max_gap)
+        score = np.concatenate([score, np.zeros(int(filled.sum()))])
+    log.debug("tracked %d boxes in %d tracks", len(frame), len(first))
+    return MotBoxes(frame=frame.astype(np.int64), ident=ident, box=box, score=score)
