@@ -1,4 +1,4 @@
-"""Perception commands: detection from pixels, ONNX backends, run on user data.
+"""Perception commands: check a user model, run user models over videos or image folders.
 
 Exports ``COMMANDS`` (top-level commands) and ``BENCH_COMMANDS`` (subcommands of
 ``beliefkb bench``), attached by :func:`queries.cli._attach`.
@@ -6,7 +6,89 @@ Exports ``COMMANDS`` (top-level commands) and ``BENCH_COMMANDS`` (subcommands of
 
 from __future__ import annotations
 
+import logging
+import sys
+from collections.abc import Iterator
+from pathlib import Path
+
 import click
+
+log = logging.getLogger(__name__)
 
 COMMANDS: list[click.Command] = []
 BENCH_COMMANDS: list[click.Command] = []
+
+
+@click.group()
+def perception() -> None:
+    """Perception from pixels: user ONNX models and frame readers."""
+
+
+@perception.command("check-model")
+@click.argument("config", type=click.Path(path_type=Path))
+@click.option("--model", type=click.Path(path_type=Path), help="The .onnx file (overrides 'model:' in CONFIG).")
+def check_model(config: Path, model: Path | None) -> None:
+    """Load a model YAML and its .onnx file, check them, and print what was found.
+
+    \b
+    $ beliefkb perception check-model yolov8.yaml --model yolov8n.onnx
+    task detector, layout yolov8, input images (1, 3, 640, 640), letterbox rgb
+    outputs: output0
+    """
+    from perception.onnx import load_backend
+
+    backend = load_backend(config, model)
+    spec = backend.config.input
+    shape = (1, 3, *spec.size)
+    click.echo(f"task {backend.config.task}, layout {backend.config.layout}, input "
+               f"{backend.session.input_name} {shape}, {spec.resize} {spec.channel_order}")
+    click.echo("outputs: " + ", ".join(backend.session.output_names))
+
+
+def _progress(steps: Iterator, length: int, hide: bool, label: str) -> Iterator:
+    if hide or not sys.stderr.isatty():
+        yield from steps
+        return
+    with click.progressbar(steps, length=length, label=label, file=sys.stderr) as bar:
+        yield from bar
+
+
+@perception.command("detect")
+@click.argument("views", nargs=-1, required=True, type=click.Path(path_type=Path))
+@click.option("--detector", "detector_yaml", required=True, type=click.Path(path_type=Path),
+              help="Detector model YAML (its 'model:' names the .onnx file).")
+@click.option("--pose", "pose_yaml", type=click.Path(path_type=Path), help="Top-down pose model YAML.")
+@click.option("--reid", "reid_yaml", type=click.Path(path_type=Path), help="Re-id embedder YAML.")
+@click.option("--attributes", "attr_yaml", type=click.Path(path_type=Path), help="Attribute classifier YAML.")
+@click.option("--sync", type=click.Choice(["index", "timestamp"]), default="index", show_default=True)
+@click.option("--strict", is_flag=True, help="Refuse views of different lengths instead of truncating.")
+@click.option("--fps", type=float, default=30.0, show_default=True, help="Frame rate of image folders.")
+@click.option("--output-file", "-o", required=True, type=click.Path(path_type=Path), help="JSON Lines output.")
+@click.option("--hide-progress", is_flag=True)
+def detect(views: tuple[Path, ...], detector_yaml: Path, pose_yaml: Path | None, reid_yaml: Path | None,
+           attr_yaml: Path | None, sync: str, strict: bool, fps: float, output_file: Path,
+           hide_progress: bool) -> None:
+    """Run user ONNX models over VIEWS (video files or image folders, one per view).
+
+    Writes one JSON line per detection or pose; prints the sync report and the count.
+
+    \b
+    $ beliefkb perception detect cam0.avi cam1.avi --detector det.yaml -o dets.jsonl
+    synchronised by index (truncate): 300 steps from view 0: 300 frames, view 1: 300 frames; frames dropped per view: [0, 0]
+    1234 records written to dets.jsonl
+    """
+    from perception.onnx import load_backend
+    from perception.onnx.pipeline import Models, run_models, write_jsonl
+    from perception.readers import open_view, synchronise
+
+    optional = zip((pose_yaml, reid_yaml, attr_yaml), ("pose", "reid", "attributes"), strict=True)
+    models = Models(load_backend(detector_yaml, task="detector"),
+                    *(load_backend(y, task=t) if y else None for y, t in optional))
+    sources = [open_view(path, view, fps) for view, path in enumerate(views)]
+    report, steps = synchronise(sources, by=sync, policy="strict" if strict else "truncate")
+    click.echo(report.describe())
+    count = write_jsonl(output_file, run_models(_progress(steps, report.steps, hide_progress, "detect"), models))
+    click.echo(f"{count} records written to {output_file}")
+
+
+COMMANDS.append(perception)

@@ -185,11 +185,17 @@ _CLASSES = {"detector": ObjectDetector, "pose": PoseEstimator, "reid": ReidEmbed
             "attributes": AttributeClassifier}
 
 
-def load_backend(config: str | Path | ModelConfig, model: str | Path | None = None,
-                 threads: int = 1) -> ObjectDetector | PoseEstimator | ReidEmbedder | AttributeClassifier:
-    """Build the backend a model YAML describes; ``model`` overrides its ``model:`` path."""
+def load_backend(config: str | Path | ModelConfig, model: str | Path | None = None, threads: int = 1,
+                 task: str | None = None) -> ObjectDetector | PoseEstimator | ReidEmbedder | AttributeClassifier:
+    """Build the backend a model YAML describes; ``model`` overrides its ``model:`` path.
+
+    With ``task`` given, a YAML for another task is refused (e.g. a pose YAML
+    passed where a detector is expected).
+    """
     if not isinstance(config, ModelConfig):
         config = load_config(config)
+    if task is not None and config.task != task:
+        raise PerceptionInputError(f"{config.source}: task: found {config.task!r}; expected {task!r} here")
     return _CLASSES[config.task](config, model, threads)
 
 

@@ -1,0 +1,96 @@
+"""Run user-model backends over synchronised views and write the records as JSON Lines.
+
+One line per record, sorted keys: ``{"kind": "detection", "view", "frame", "box",
+"score", "label", "attributes", "feature"}`` or ``{"kind": "pose", ..., "keypoints"}``
+(boxes ``[x, y, w, h]`` in pixels, keypoints ``[[x, y, conf] x 17]``). The file is
+written to a temporary name and renamed, so a failed run leaves nothing half-written.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import os
+import tempfile
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from perception.onnx.backends import (
+    AttributeClassifier,
+    ObjectDetector,
+    PoseEstimator,
+    ReidEmbedder,
+    with_appearance,
+)
+from perception.readers import Frame
+from perception.records import Detection, Pose
+
+log = logging.getLogger(__name__)
+
+__all__ = ["Models", "process_frame", "record_to_json", "run_models", "write_jsonl"]
+
+
+@dataclass(frozen=True, slots=True)
+class Models:
+    """The backends of one run; only ``detector`` is required."""
+
+    detector: ObjectDetector
+    pose: PoseEstimator | None = None
+    reid: ReidEmbedder | None = None
+    attributes: AttributeClassifier | None = None
+    person_label: str = "person"
+
+
+def process_frame(frame: Frame, models: Models) -> list[Detection | Pose]:
+    """Detections (with features and attributes if configured) and poses for one frame."""
+    detections = models.detector.detect(frame.image, frame.view, frame.index)
+    if models.reid or models.attributes:
+        detections = with_appearance(detections, frame.image, models.reid, models.attributes)
+    records: list[Detection | Pose] = list(detections)
+    people = [d for d in detections if d.label == models.person_label]
+    if models.pose and people:
+        records += models.pose.estimate(frame.image, [d.box for d in people], frame.view, frame.index,
+                                        [d.score for d in people])
+    return records
+
+
+def run_models(steps: Iterable[list[Frame]], models: Models) -> Iterator[Detection | Pose]:
+    """All records of all views, step by step."""
+    for frames in steps:
+        for frame in frames:
+            yield from process_frame(frame, models)
+
+
+def record_to_json(record: Detection | Pose) -> dict[str, Any]:
+    """A JSON-safe dict of a :class:`Detection` or :class:`Pose`."""
+    out: dict[str, Any] = {"view": record.view, "frame": record.frame, "box": [round(v, 3) for v in record.box],
+                           "score": round(record.score, 6)}
+    if record.feature is not None:
+        out["feature"] = [round(float(v), 6) for v in record.feature]
+    if isinstance(record, Pose):
+        out["kind"] = "pose"
+        out["keypoints"] = [[round(float(v), 3) for v in row] for row in record.keypoints]
+    else:
+        out["kind"] = "detection"
+        out["label"] = record.label
+        out["attributes"] = {k: {label: round(p, 6) for label, p in v.items()} for k, v in record.attributes.items()}
+    return out
+
+
+def write_jsonl(path: str | Path, records: Iterable[Detection | Pose]) -> int:
+    """Write records as JSON Lines atomically; return the number written."""
+    path = Path(path)
+    count = 0
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as handle:
+            for record in records:
+                handle.write(json.dumps(record_to_json(record), sort_keys=True) + "\n")
+                count += 1
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return count

@@ -1,0 +1,75 @@
+"""The ``beliefkb perception`` commands, run as the installed console script."""
+
+from __future__ import annotations
+
+import json
+
+import cv2
+import numpy as np
+from onnx_graphs import constant_model, heatmap_model, write_yaml
+
+DETECTOR = """\
+task: detector
+layout: yolov8
+model: det.onnx
+input: {size: [64, 64], resize: letterbox, channel_order: rgb, std: [255, 255, 255]}
+classes: [person, cup]
+"""
+POSE = "task: pose\nlayout: heatmap\nmodel: pose.onnx\ninput: {size: [64, 48], std: [255, 255, 255]}\n"
+
+
+def _setup(tmp_path, lengths=(3, 3)):
+    rows = np.array([[32, 32, 20, 30, 0.9, 0.0], [10, 10, 4, 4, 0.0, 0.5]], np.float32)
+    constant_model(tmp_path / "det.onnx", [1, 3, 64, 64], {"output0": rows.T[None]})
+    heatmap_model(tmp_path / "pose.onnx", 64, 48)
+    write_yaml(tmp_path / "det.yaml", DETECTOR)
+    write_yaml(tmp_path / "pose.yaml", POSE)
+    views = []
+    for v, n in enumerate(lengths):
+        folder = tmp_path / f"view{v}"
+        folder.mkdir()
+        for i in range(n):
+            cv2.imwrite(str(folder / f"{i:04d}.png"), np.zeros((64, 64, 3), np.uint8))
+        views.append(str(folder))
+    return views
+
+
+def test_check_model(script_runner, tmp_path):
+    _setup(tmp_path)
+    result = script_runner.run(["beliefkb", "perception", "check-model", str(tmp_path / "det.yaml")])
+    assert result.returncode == 0, result.stderr
+    assert result.stdout == ("task detector, layout yolov8, input images (1, 3, 64, 64), letterbox rgb\n"
+                             "outputs: output0\n")
+
+
+def test_detect_writes_detections_and_poses(script_runner, tmp_path):
+    views = _setup(tmp_path)
+    out = tmp_path / "dets.jsonl"
+    result = script_runner.run(["beliefkb", "perception", "detect", *views, "--detector", str(tmp_path / "det.yaml"),
+                                "--pose", str(tmp_path / "pose.yaml"), "-o", str(out)])
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.splitlines()[-1] == f"18 records written to {out}"  # 2 views x 3 frames x (2 boxes + 1 pose)
+    rows = [json.loads(line) for line in out.read_text().splitlines()]
+    assert [(r["view"], r["frame"], r["kind"]) for r in rows[:3]] == [(0, 0, "detection"), (0, 0, "detection"),
+                                                                     (0, 0, "pose")]
+    assert rows[0]["label"] == "person"
+    assert rows[0]["box"] == [22.0, 17.0, 20.0, 30.0]
+    assert len(rows[2]["keypoints"]) == 17
+
+
+def test_detect_strict_refuses_unequal_views(script_runner, tmp_path):
+    views = _setup(tmp_path, lengths=(3, 2))
+    result = script_runner.run(["beliefkb", "perception", "detect", *views, "--detector", str(tmp_path / "det.yaml"),
+                                "--strict", "-o", str(tmp_path / "d.jsonl")])
+    assert result.returncode == 2
+    assert "different frame counts (view 0 (view0): 3, view 1 (view1): 2)" in result.stderr
+    assert "Traceback" not in result.stderr
+    assert not (tmp_path / "d.jsonl").exists()
+
+
+def test_detect_refuses_yaml_of_other_task(script_runner, tmp_path):
+    views = _setup(tmp_path)
+    result = script_runner.run(["beliefkb", "perception", "detect", *views, "--detector", str(tmp_path / "pose.yaml"),
+                                "-o", str(tmp_path / "d.jsonl")])
+    assert result.returncode == 2
+    assert "pose.yaml: task: found 'pose'; expected 'detector' here" in result.stderr
