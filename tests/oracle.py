@@ -28,7 +28,7 @@ Key = tuple[str, ...]
 State = dict[Key, Term]
 Distrust = Callable[[str, str, int], bool]
 
-__all__ = ["Judged", "OracleModel", "key_of", "normalize_chain", "track"]
+__all__ = ["Judged", "OracleModel", "key_of", "normalize_chain", "track", "witnessed_everything"]
 
 
 def key_of(fluent: Term) -> Key:
@@ -399,3 +399,17 @@ def track(scenario: Scenario, distrust: Distrust | None = None) -> OracleModel:
     """Run the reference semantics on ``scenario``; ``distrust(listener, speaker, t)`` is the
     communication hook (nobody distrusts anybody by default)."""
     return OracleModel(scenario, distrust)
+
+
+def witnessed_everything(m: OracleModel, agent: str, t: int) -> bool:
+    """Whether ``agent`` witnessed every successful event before ``t``, heard only claims that
+    were true, and has no initial belief of its own: then it must believe only what is real."""
+    for step in range(t):
+        for j in m.step(step):
+            if j.why is None and agent not in j.witnesses:
+                return False
+            claim = j.term.args[-1]
+            if j.why is None and agent in j.listeners and isinstance(claim, Term) and not m.holds(
+                    claim, step + 1):
+                return False
+    return not any(normalize_chain(c) == (agent,) for c, _ in m.scenario.beliefs)

@@ -25,7 +25,8 @@ from hypothesis import strategies as st
 
 from kb.model import Event, ObjectSpec, PlaceSpec, Scenario, Term
 
-__all__ = ["RandomChooser", "StoryConfig", "build_story", "random_story", "stories", "term"]
+__all__ = ["RandomChooser", "StoryConfig", "build_story", "random_story", "stories", "term",
+           "to_yaml"]
 
 X = TypeVar("X")
 _TOKEN = re.compile(r"\s*([A-Za-z_][A-Za-z0-9_]*|-?\d+|[(),])")
@@ -334,3 +335,25 @@ def random_story(seed: int, cfg: StoryConfig = StoryConfig()) -> Scenario:
 def stories(draw: Any, cfg: StoryConfig = StoryConfig()) -> Scenario:
     """Hypothesis strategy of random stories."""
     return build_story(_DrawChooser(draw), cfg)
+
+
+def to_yaml(sc: Scenario) -> str:
+    """The scenario in the YAML format of docs/scenarios.md (for reports and reproduction)."""
+    def flow(d: dict[str, Any]) -> str:
+        return "{" + ", ".join(f"{k}: {v}" for k, v in d.items()) + "}"
+
+    places = {p: flow({"room": s.room, "open": str(s.open).lower()}
+                      | ({"pos": list(s.pos)} if s.pos else {})) for p, s in sc.places.items()}
+    initial = {n: {str(f.args[0]): str(f.args[1]) for f in sc.init if f.name == n}
+               for n in ("in", "at", "held")}
+    lines = [f"name: {sc.name}", f"agents: [{', '.join(sc.agents)}]",
+             f"rooms: [{', '.join(sc.rooms)}]", "places:"]
+    lines += [f"  {p}: {v}" for p, v in places.items()]
+    lines += ["objects:"] + [f"  {o}: {flow(spec.appearance | spec.state)}"
+                             for o, spec in sc.objects.items()]
+    lines += ["initial:"] + [f"  {n}: {flow(d)}" for n, d in initial.items()]
+    if sc.beliefs:
+        lines += ["beliefs:"] + [f'  - {{chain: [{", ".join(c)}], believe: "{f}"}}'
+                                 for c, f in sc.beliefs]
+    lines += ["events:"] + [f'  - {{t: {e.time}, event: "{e.term}"}}' for e in sc.events]
+    return "\n".join(lines)

@@ -11,7 +11,7 @@ from collections.abc import Iterable
 import pytest
 
 from kb.model import Event, ObjectSpec, PlaceSpec, Scenario
-from oracle import normalize_chain, track
+from oracle import normalize_chain, track, witnessed_everything
 from strategies import StoryConfig, random_story, term
 
 CUP = {"colour": "red", "kind": "cup"}
@@ -359,17 +359,6 @@ def test_a_failed_reach_does_not_ask_for_help() -> None:
     assert m.should_give("sally", 2) is None
 
 
-def _witnessed_all(m, agent: str, t: int) -> bool:
-    """Whether ``agent`` witnessed every successful event before ``t`` and heard only truths."""
-    for step in range(t):
-        for j in m.step(step):
-            if j.why is None and agent not in j.witnesses:
-                return False
-            if j.why is None and agent in j.listeners and not m.holds(j.term.args[-1], step + 1):
-                return False
-    return not any(c == (agent,) for c, _ in m.scenario.beliefs)
-
-
 @pytest.mark.parametrize("seed", range(0, 400, 40))
 def test_invariant_witness_of_everything_believes_reality(seed: int) -> None:
     checked = 0
@@ -378,7 +367,7 @@ def test_invariant_witness_of_everything_believes_reality(seed: int) -> None:
         m = track(sc)
         for a in sc.agents:
             for t in range(sc.horizon + 1):
-                if not _witnessed_all(m, a, t):
+                if not witnessed_everything(m, a, t):
                     break
                 checked += 1
                 b, real = m.beliefs((a,), t), m.state(t)

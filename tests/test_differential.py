@@ -1,0 +1,187 @@
+"""Differential property test: the rule base (queries.engine) against the reference tracker.
+
+For each random story (tests/strategies.py) the engine answers, in one ``ask_many``, the
+full relations of reality (``at/held/in/val`` at every time point), of the beliefs of
+chains of order 1 to 4 (every order-1 and order-2 chain at every time point, a seeded sample
+of order-3 and order-4 chains at a few time points), ``false_belief`` and ``should_give`` of
+every agent; every answer set must equal the oracle's (tests/oracle.py). On the engine's own
+answers it also checks the two invariants of issue 2: an agent who witnessed every event
+believes only what is real (and every real ``val``), and a chain's beliefs do not change on
+a step none of its agents witnessed.
+
+CI runs ``DIFF_EXAMPLES`` (default 500) Hypothesis examples, derandomized. For a report of
+*every* disagreement over many seeded stories (no shrinking), run this file as a script:
+``python tests/test_differential.py --stories 2000 --start 0``.
+"""
+
+from __future__ import annotations
+
+import os
+import random
+import sys
+from collections.abc import Iterable
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+
+sys.path.insert(0, str(Path(__file__).parent))  # when run as a script
+from oracle import OracleModel, State, track, witnessed_everything  # noqa: E402
+from strategies import random_story, stories, to_yaml  # noqa: E402
+
+from kb.model import Scenario  # noqa: E402
+
+pytest.importorskip("queries.engine")
+from queries.engine import KB  # noqa: E402
+
+FLUENT_QUERIES = {"at": ("O", "P"), "held": ("O", "A"), "in": ("A", "R"), "val": ("O", "K", "V")}
+Answers = frozenset[frozenset[tuple[str, str]]]
+
+
+@dataclass(frozen=True, slots=True)
+class Mismatch:
+    """One query on which the engine and the oracle disagree."""
+
+    query: str
+    oracle: list[dict[str, str]]
+    engine: list[dict[str, str]]
+
+
+def _fl(name: str) -> str:
+    return f"{name}({','.join(FLUENT_QUERIES[name])})"
+
+
+def _nest(chain: Iterable[str], inner: str) -> str:
+    for agent in reversed(tuple(chain)):
+        inner = f"believes({agent}, {inner})"
+    return inner
+
+
+def _state_answers(state: State, name: str) -> Answers:
+    """The bindings of ``name(Vars) @ t`` given a (real or believed) state."""
+    names = FLUENT_QUERIES[name]
+    return frozenset(frozenset(zip(names, map(str, f.args), strict=True))
+                     for f in state.values() if f.name == name)
+
+
+def _chains(sc: Scenario, rng: random.Random) -> tuple[list[tuple[str, ...]], list[tuple[str, ...]]]:
+    """(order 1-2 chains, a sample of order 3-4 chains) over the story's agents."""
+    one = [(a,) for a in sc.agents]
+    two = [(a, b) for a in sc.agents for b in sc.agents if a != b]
+    deep = [(*c, x) for c in two for x in sc.agents if x != c[-1]]
+    deep += [(*c, x) for c in deep for x in sc.agents if x != c[-1]]
+    return one + two, rng.sample(deep, min(len(deep), 6))
+
+
+def expected_answers(sc: Scenario, m: OracleModel, seed: int = 0) -> dict[str, Answers]:
+    """Every query of a story, with the oracle's set of answers."""
+    rng, n = random.Random(seed), sc.horizon
+    low, deep = _chains(sc, rng)
+    out: dict[str, Answers] = {}
+    for t in range(n + 1):
+        for name in FLUENT_QUERIES:
+            out[f"{_fl(name)} @ {t}"] = _state_answers(m.state(t), name)
+            for c in low:
+                out[f"{_nest(c, _fl(name))} @ {t}"] = _state_answers(m.beliefs(c, t), name)
+        for a in sc.agents:
+            fb = [o for o in sc.objects if m.false_belief(a, o, t)]
+            out[f"false_belief({a}, O) @ {t}"] = frozenset(frozenset({("O", o)}) for o in fb)
+            give = m.should_give(a, t)
+            out[f"should_give({a}, O) @ {t}"] = frozenset(
+                [frozenset({("O", give)})] if give else [])
+    for c in deep:
+        for t in sorted({0, n, rng.randint(0, n)}):
+            for name in FLUENT_QUERIES:
+                out[f"{_nest(c, _fl(name))} @ {t}"] = _state_answers(m.beliefs(c, t), name)
+    return out
+
+
+def _as_set(answers: list) -> Answers:
+    return frozenset(frozenset((k, str(v)) for k, v in a.bindings.items()) for a in answers)
+
+
+def _listed(answers: Answers) -> list[dict[str, str]]:
+    return sorted((dict(sorted(a)) for a in answers), key=lambda d: sorted(d.items()))
+
+
+def compare(sc: Scenario, seed: int = 0) -> list[Mismatch]:
+    """Ask the engine every query of :func:`expected_answers`; return the disagreements."""
+    m = track(sc)
+    expected = expected_answers(sc, m, seed)
+    texts = list(expected)
+    got = KB.from_scenario(sc).ask_many(texts)
+    engine = {q: _as_set(a) for q, a in zip(texts, got, strict=True)}
+    bad = [Mismatch(q, _listed(expected[q]), _listed(engine[q])) for q in texts
+           if engine[q] != expected[q]]
+    return bad + _engine_invariants(sc, m, engine)
+
+
+def _engine_invariants(sc: Scenario, m: OracleModel, engine: dict[str, Answers]) -> list[Mismatch]:
+    """The two invariants of issue 2, checked on the engine's answers alone (witnessing by
+    co-presence is taken from the oracle's judged steps)."""
+    def beliefs(c: tuple[str, ...], t: int) -> dict[str, Answers]:
+        return {n: engine[f"{_nest(c, _fl(n))} @ {t}"] for n in FLUENT_QUERIES}
+
+    def real(t: int) -> dict[str, Answers]:
+        return {n: engine[f"{_fl(n)} @ {t}"] for n in FLUENT_QUERIES}
+
+    bad: list[Mismatch] = []
+    low, _ = _chains(sc, random.Random(0))
+    for c in low:
+        for t in range(sc.horizon):
+            if not any(set(c) & j.witnesses for j in m.step(t)) and beliefs(c, t) != beliefs(c, t + 1):
+                bad.append(Mismatch(f"invariant: {c} unchanged over unwitnessed step {t}", [], []))
+    for a in sc.agents:
+        for t in range(sc.horizon + 1):
+            if not witnessed_everything(m, a, t):
+                break
+            b, r = beliefs((a,), t), real(t)
+            if any(not b[n] <= r[n] for n in b) or not r["val"] <= b["val"]:
+                bad.append(Mismatch(f"invariant: {a} witnessed all before {t}, believes reality",
+                                    [], []))
+    return bad
+
+
+def report(sc: Scenario, bad: list[Mismatch], limit: int = 12) -> str:
+    """A readable account of the disagreements of one story (YAML scenario + queries)."""
+    lines = [to_yaml(sc), f"{len(bad)} disagreement(s):"]
+    for mm in bad[:limit]:
+        lines.append(f"  {mm.query}\n    oracle: {mm.oracle}\n    engine: {mm.engine}")
+    return "\n".join(lines)
+
+
+N_EXAMPLES = int(os.environ.get("DIFF_EXAMPLES", "500"))
+
+
+@settings(max_examples=N_EXAMPLES, derandomize=True, deadline=None, database=None,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@given(stories())
+def test_engine_agrees_with_oracle(sc: Scenario) -> None:
+    bad = compare(sc)
+    assert not bad, report(sc, bad)
+
+
+def main(argv: list[str]) -> int:
+    """Script mode: compare seeded stories, print every disagreeing story as markdown."""
+    import argparse
+
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--stories", type=int, default=500)
+    ap.add_argument("--start", type=int, default=0)
+    ns = ap.parse_args(argv)
+    n_bad = n_queries = 0
+    for seed in range(ns.start, ns.start + ns.stories):
+        sc = random_story(seed)
+        bad = compare(sc, seed)
+        n_queries += len(expected_answers(sc, track(sc), seed))
+        if bad:
+            n_bad += 1
+            print(f"### seed {seed}\n```\n{report(sc, bad)}\n```\n")
+    print(f"{ns.stories} stories, {n_queries} queries, {n_bad} stories with disagreements",
+          file=sys.stderr)
+    return 1 if n_bad else 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main(sys.argv[1:]))
