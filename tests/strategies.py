@@ -313,8 +313,9 @@ def _compatible(e1: Term, e2: Term, sc: Scenario) -> bool:
 
 
 def _events(ch: Chooser, cfg: StoryConfig, sc: Scenario) -> list[Event]:
-    sim, events = _Sim(sc), []
-    for step in range(ch.integer(0, cfg.max_events)):
+    sim, events, step = _Sim(sc), [], -1
+    for _ in range(ch.integer(0, cfg.max_events)):
+        step += 2 if ch.chance(0.05) else 1  # now and then a step without events
         terms = [_one_event(ch, cfg, sim, sc.agents)]
         if ch.chance(cfg.p_double):
             second = _one_event(ch, cfg, sim, sc.agents)

@@ -90,6 +90,8 @@ def expected_answers(sc: Scenario, m: OracleModel, seed: int = 0) -> dict[str, A
             give = m.should_give(a, t)
             out[f"should_give({a}, O) @ {t}"] = frozenset(
                 [frozenset({("O", give)})] if give else [])
+    a = sc.agents[0]  # a repeated believer collapses: [a, a] is [a]
+    out[f"{_nest((a, a), _fl('at'))} @ {n}"] = _state_answers(m.beliefs((a,), n), "at")
     for c in deep:
         for t in sorted({0, n, rng.randint(0, n)}):
             for name in FLUENT_QUERIES:
