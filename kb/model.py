@@ -104,6 +104,7 @@ class Scenario:
     rule_files: tuple[str, ...] = ()
     appearance_keys: tuple[str, ...] = DEFAULT_APPEARANCE_KEYS
     source: str = ""
+    expect_failures: tuple[str, ...] | None = None
 
     @property
     def horizon(self) -> int:
