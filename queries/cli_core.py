@@ -1,4 +1,4 @@
-"""Core commands: query, explain, suite, graph, demo, bench reasoning.
+"""Core commands: query, explain, suite, graph, demo.
 
 Exports ``COMMANDS`` (top-level commands) and ``BENCH_COMMANDS`` (subcommands of
 ``beliefkb bench``), attached by :func:`queries.cli._attach`.
@@ -6,7 +6,125 @@ Exports ``COMMANDS`` (top-level commands) and ``BENCH_COMMANDS`` (subcommands of
 
 from __future__ import annotations
 
+import json
+from importlib import resources
+
 import click
+
+from queries.engine import KB
+from queries.suite import run_case, scenario_files
 
 COMMANDS: list[click.Command] = []
 BENCH_COMMANDS: list[click.Command] = []
+
+rules_option = click.option("--rules", "rules", multiple=True, metavar="FILE",
+                            help="Extra rule file (.lp) on top of the core rules; repeatable.")
+scripts_option = click.option("--allow-scripts", is_flag=True,
+                              help="Allow #script blocks in rule files (they run arbitrary code).")
+
+
+def _print_answers(kb: KB, query: str, as_json: bool, explain: bool) -> None:
+    answers = kb.ask(query)
+    if as_json:
+        rows = [{"bindings": a.bindings, "explanation": str(a.explanation)} for a in answers]
+        click.echo(json.dumps({"query": query, "answers": rows}, sort_keys=True))
+        return
+    if not answers:
+        click.echo("no")
+    for answer in answers:
+        text = ", ".join(f"{k} = {v}" for k, v in answer.bindings.items()) or "yes"
+        click.echo(text)
+        if explain and answer.explanation is not None:
+            click.echo(f"  because: {answer.explanation}")
+    for event, step, why in kb.failures:
+        click.echo(f"warning: step {step}: {event} failed ({why})", err=True)
+
+
+@click.command()
+@click.argument("scenario", type=click.Path())
+@click.argument("query")
+@rules_option
+@scripts_option
+@click.option("--json", "as_json", is_flag=True, help="Answers as one JSON object.")
+def query(scenario: str, query: str, rules: tuple[str, ...], allow_scripts: bool, as_json: bool) -> None:
+    """Answer QUERY over SCENARIO.
+
+    \b
+    $ beliefkb query scenarios/classic/sally_anne.yaml 'believes(sally, at(marble, P))'
+    P = basket
+    """
+    kb = KB.from_scenario(scenario, rules, allow_scripts=allow_scripts)
+    _print_answers(kb, query, as_json, explain=False)
+
+
+@click.command()
+@click.argument("scenario", type=click.Path())
+@click.argument("query")
+@rules_option
+@scripts_option
+def explain(scenario: str, query: str, rules: tuple[str, ...], allow_scripts: bool) -> None:
+    """Answer QUERY over SCENARIO with the observations each answer rests on.
+
+    \b
+    $ beliefkb explain scenarios/classic/sally_anne.yaml 'believes(sally, at(marble, P))'
+    P = basket
+      because: sally saw put(sally,marble,basket) at step 0. missed: ...
+    """
+    kb = KB.from_scenario(scenario, rules, allow_scripts=allow_scripts)
+    _print_answers(kb, query, as_json=False, explain=True)
+
+
+@click.command()
+@click.argument("directory", type=click.Path())
+@rules_option
+@scripts_option
+def suite(directory: str, rules: tuple[str, ...], allow_scripts: bool) -> None:
+    """Run every scenario file under DIRECTORY as a test case; exit 1 on any failure.
+
+    \b
+    $ beliefkb suite scenarios/
+    PASS scenarios/classic/sally_anne.yaml (5 queries)
+    ...
+    31 passed, 0 failed
+    """
+    from queries.cli import SuiteFailed
+
+    passed = failed = 0
+    for path in scenario_files(directory):
+        result = run_case(path, rules, allow_scripts=allow_scripts)
+        click.echo(f"{'PASS' if result.passed else 'FAIL'} {path} ({result.queries} queries)")
+        for diff in result.diffs:
+            click.echo(f"  {diff}")
+        passed += result.passed
+        failed += not result.passed
+    click.echo(f"{passed} passed, {failed} failed")
+    if failed:
+        raise SuiteFailed(1)
+
+
+@click.command()
+def demo() -> None:
+    """Run the built-in classic Sally-Anne scenario and print its answers with explanations.
+
+    \b
+    $ beliefkb demo
+    classic Sally-Anne (built-in demo)
+    ? believes(sally, at(marble, P))
+      P = basket   (expected: P = basket)
+    ...
+    """
+    path = resources.files("queries").joinpath("data", "sally_anne.yaml")
+    with resources.as_file(path) as scenario_path:
+        kb = KB.from_scenario(scenario_path)
+    click.echo(kb.scenario.name)
+    for item in kb.scenario.queries:
+        click.echo(f"? {item.text}")
+        answers = kb.ask(item.text)
+        if not answers:
+            click.echo("  no")
+        for answer in answers:
+            click.echo(f"  {', '.join(f'{k} = {v}' for k, v in answer.bindings.items()) or 'yes'}")
+            click.echo(f"    because: {answer.explanation}")
+
+
+COMMANDS += [query, explain, suite, demo]
