@@ -9,7 +9,9 @@ is a new entity" are explicit, priced choices::
     M "new"    [ diag(new_cost),  | 0                                   ]
                [ inf off-diagonal |                                     ]
 
-A forbidden pair is ``np.inf``; NaN is rejected. Infinite entries are replaced by a
+A forbidden pair is ``np.inf``; NaN is rejected. When no entity and no proposal has
+two allowed partners the problem splits into independent 2-way choices, solved
+directly (exactly the same optimum, without building the padded matrix). Infinite entries are replaced by a
 finite "big" value larger than any feasible total before
 ``scipy.optimize.linear_sum_assignment`` runs, so an all-``inf`` row or column never
 makes scipy raise; a solution that needs a big entry is infeasible and raises
@@ -131,7 +133,11 @@ def resolve_identities(
         raise IdentityResolutionError(msg)
     n, m = cost.shape
     missed = _as_prices(missed_cost, n, "missed_cost")
-    padded = _padded(cost, missed, _as_prices(new_cost, m, "new_cost"))
+    new = _as_prices(new_cost, m, "new_cost")
+    fast = _decomposed(cost, missed, new)
+    if fast is not None:
+        return fast
+    padded = _padded(cost, missed, new)
     finite = np.isfinite(padded)
     big = 1.0 + 2.0 * float(np.abs(padded[finite]).sum())
     rows, cols = sp.optimize.linear_sum_assignment(np.where(finite, padded, big))
@@ -143,6 +149,34 @@ def resolve_identities(
         prop_ids = np.arange(m) if proposal_ids is None else np.asarray(proposal_ids)
         raise IdentityResolutionError(_describe(where, ent_ids[ent], prop_ids[prop]))
     return _collect(rows, cols, padded, n, m)
+
+
+def _decomposed(cost: np.ndarray, missed: np.ndarray, new: np.ndarray) -> Assignment | None:
+    """Exact shortcut when no entity and no proposal has two allowed partners.
+
+    Then the problem splits into independent choices: take the pair ``(n, m)`` when it
+    is cheaper than missing ``n`` and starting a new entity for ``m``. Returns None when
+    the shortcut does not apply (then the padded matrix is solved).
+    """
+    finite = np.isfinite(cost)
+    if not (np.isfinite(missed).all() and np.isfinite(new).all()):
+        return None
+    if finite.sum(axis=0).max(initial=0) > 1 or finite.sum(axis=1).max(initial=0) > 1:
+        return None
+    rows, cols = np.nonzero(finite)
+    take = cost[rows, cols] < missed[rows] + new[cols]
+    rows, cols = rows[take], cols[take]
+    matched_e = np.zeros(len(missed), dtype=bool)
+    matched_e[rows] = True
+    matched_p = np.zeros(len(new), dtype=bool)
+    matched_p[cols] = True
+    total = cost[rows, cols].sum() + missed[~matched_e].sum() + new[~matched_p].sum()
+    return Assignment(
+        pairs=np.column_stack([rows, cols]).astype(np.int64),
+        cost=float(total),
+        unmatched_entities=np.flatnonzero(~matched_e),
+        unmatched_proposals=np.flatnonzero(~matched_p),
+    )
 
 
 def _collect(rows: np.ndarray, cols: np.ndarray, padded: np.ndarray, n: int, m: int) -> Assignment:

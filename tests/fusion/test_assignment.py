@@ -25,12 +25,12 @@ def brute_force(cost, missed, new):
     return best
 
 
-def random_problem(seed):
+def random_problem(seed, forbidden=0.3):
     rng = np.random.default_rng(seed)
     n, m = rng.integers(0, 4, size=2) + rng.integers(0, 3, size=2)
     n, m = int(min(n, 6)), int(min(m, 6))
     cost = rng.normal(2.0, 1.5, size=(n, m))
-    cost[rng.random((n, m)) < 0.3] = np.inf
+    cost[rng.random((n, m)) < forbidden] = np.inf
     missed = rng.uniform(0.5, 4.0, size=n)
     new = rng.uniform(0.5, 4.0, size=m)
     return cost, missed, new
@@ -47,6 +47,16 @@ def test_matches_brute_force_optimum(seed):
     recomputed += new[result.unmatched_proposals].sum()
     assert result.cost == pytest.approx(recomputed)
     assert np.isfinite(cost[e, p]).all()
+
+
+@pytest.mark.parametrize("seed", range(50))
+def test_sparse_problems_match_brute_force(seed):
+    """Mostly forbidden pairs: exercises the decomposed shortcut."""
+    cost, missed, new = random_problem(seed, forbidden=0.85)
+    result = resolve_identities(cost, missed, new)
+    assert result.cost == pytest.approx(brute_force(cost, missed, new))
+    assert len(result.unmatched_entities) + len(result.pairs) == cost.shape[0]
+    assert len(result.unmatched_proposals) + len(result.pairs) == cost.shape[1]
 
 
 @pytest.mark.parametrize("seed", range(50))
