@@ -11,7 +11,7 @@
 #defined pos/3.
 
 % --- what A reaches for: the latest reach before T -------------------------------
-reach_step(A,T,S) :- need(c(A,nil),T), agent(A), S = #max{ S2 : ok(reach(A,_),S2), S2 < T },
+reach_step(A,T,S) :- need(c(A,nil),T), agent(A), S = #max{ S2 : ok(reach(A,_),S2), S2 <= T },
                      S >= 0.
 target(A,X,T) :- reach_step(A,T,S), ok(reach(A,X),S).
 
@@ -42,6 +42,10 @@ place_dist(P,Q,2) :- in_room(P,R1), in_room(Q,R2), R1 != R2, not both_pos(P,Q).
 both_pos(P,Q) :- has_pos(P), has_pos(Q), place(P), place(Q).
 from_place(A,P0,T) :- target(A,X,T), not suitable(A,X,T), holds(at(X,P0),T).
 help_dist(A,Y,D,T) :- from_place(A,P0,T), suitable(A,Y,T), holds(at(Y,P),T), place_dist(P0,P,D).
-help_dist(A,Y,0,T) :- target(A,X,T), not suitable(A,X,T), not from_place(A,_,T), suitable(A,Y,T).
+% A held X stands in its holder's room: 1 to a place there, 2 elsewhere (or if nowhere).
+from_room(A,R,T) :- target(A,X,T), not suitable(A,X,T), holds(held(X,B),T), room_of(B,R,T).
+help_dist(A,Y,1,T) :- from_room(A,R,T), suitable(A,Y,T), holds(at(Y,P),T), in_room(P,R).
+help_dist(A,Y,2,T) :- target(A,X,T), not suitable(A,X,T), not from_place(A,_,T), suitable(A,Y,T),
+                      holds(at(Y,P),T), in_room(P,R), not from_room(A,R,T).
 best_dist(A,D,T) :- help_dist(A,_,_,T), D = #min{ D2 : help_dist(A,_,D2,T) }.
 should_give(A,Y,T) :- best_dist(A,D,T), Y = #min{ Y2 : help_dist(A,Y2,D,T) }.
