@@ -1,0 +1,38 @@
+name: unambiguous learning of one new look-alike
+description: >
+  As ambiguous_learning.yaml, but Anne leaves C1 on the table, adds only C2 there and puts C3 in
+  the cupboard. Sally sees two white cups: C1 is accounted for, one cup is new and only one
+  candidate (C2) is without a believed place, so it is learned.
+# Derivation. Step 6 enter(sally): table, class white cup: B = {c1}, S = {c1,c2} -> keep;
+# new = 1, cand = {c2} -> at(c2,table). c3 is in the closed cupboard: unknown. n = 7.
+agents: [sally, anne]
+rooms: [room]
+places:
+  table: {room: room, open: true}
+  cupboard: {room: room, open: false}
+objects:
+  c1: {kind: cup, colour: white}
+  c2: {kind: cup, colour: white}
+  c3: {kind: cup, colour: white}
+initial:
+  in: {sally: room}
+  held: {c1: sally, c2: anne, c3: anne}
+events:
+  - "put(sally, c1, table)"
+  - "exit(sally, room)"
+  - "enter(anne, room)"
+  - "put(anne, c2, table)"
+  - "put(anne, c3, cupboard)"
+  - "exit(anne, room)"
+  - "enter(sally, room)"
+queries:
+  - query: "believes(sally, at(O, table))"
+    expect: [{O: c1}, {O: c2}]
+  - query: "false_belief(sally, c1)"
+    expect: no
+  - query: "believes(sally, at(c3, P))"
+    expect: []
+  - query: "false_belief(sally, c3)"
+    expect: no
+  - query: "believes(sally, in(anne, R))"
+    expect: []
