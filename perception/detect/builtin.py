@@ -1,0 +1,170 @@
+"""The built-in OpenCV detector: cups by colour segmentation, people by background subtraction.
+
+Per frame and view (a fixed camera):
+
+1. **Cups.** The frame is converted to HSV and cut into one mask per cup colour
+   (:mod:`perception.detect.colour`); connected components of cup size and
+   shape whose Lab colour differs from a ring around them (a cup stands out
+   from what it stands on) become ``cup`` detections. Score, colour
+   probabilities (Lab), material probabilities and an HSV-histogram feature are
+   computed from the component's pixels; overlapping candidates of different
+   colours are resolved by NMS.
+2. **People.** Foreground against the view's :class:`BackgroundModel`;
+   components of person size become ``person`` detections with a silhouette
+   pose (:mod:`perception.detect.people`) and an HSV-histogram feature.
+
+No learned weights are used. Thresholds are in :class:`BuiltinParams`; how they
+were set is in ``docs/perception.md``.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass, field
+
+import cv2
+import numpy as np
+
+from perception.detect.background import BackgroundModel, BackgroundParams
+from perception.detect.colour import (
+    ColourParams,
+    colour_masks,
+    colour_probabilities,
+    hsv_histogram,
+)
+from perception.detect.material import MaterialModel
+from perception.onnx.nms import nms
+from perception.records import Detection, Pose
+
+log = logging.getLogger(__name__)
+
+__all__ = ["BuiltinDetector", "BuiltinParams", "FrameResult"]
+
+
+@dataclass(frozen=True, slots=True)
+class BuiltinParams:
+    """Thresholds of the built-in detector (pixel units at full resolution)."""
+
+    colour: ColourParams = field(default_factory=ColourParams)
+    background: BackgroundParams = field(default_factory=BackgroundParams)
+    cup_area: tuple[float, float] = (12.0, 3000.0)
+    cup_aspect: tuple[float, float] = (0.4, 3.5)
+    min_contrast: float = 12.0
+    cup_nms_iou: float = 0.3
+    person_area: float = 1200.0
+    person_height: float = 50.0
+    hist_bins: tuple[int, int, int] = (8, 3, 3)
+
+
+@dataclass(frozen=True, slots=True)
+class FrameResult:
+    """What the built-in detector found in one frame of one view."""
+
+    detections: tuple[Detection, ...]
+    poses: tuple[Pose, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class _Candidate:
+    box: tuple[int, int, int, int]
+    score: float
+    colour: dict[str, float]
+    material: dict[str, float]
+    feature: np.ndarray
+
+
+class BuiltinDetector:
+    """Detector for one view; ``background`` is needed for people (cups work without it)."""
+
+    def __init__(self, background: BackgroundModel | None = None, params: BuiltinParams | None = None,
+                 material: MaterialModel | None = None) -> None:
+        self.params = params or BuiltinParams()
+        self.background = background
+        self.material = material or MaterialModel.default()
+
+    def detect(self, image: np.ndarray, view: int = 0, frame: int = 0) -> FrameResult:
+        """Cups and people in one (H, W, 3) uint8 BGR frame."""
+        hsv = cv2.cvtColor(image, cv2.COLOR_BGR2HSV)
+        cups = self._cups(image, hsv)
+        detections = [Detection(view, frame, tuple(map(float, c.box)), c.score, "cup",
+                                {"colour": c.colour, "material": c.material}, c.feature) for c in cups]
+        poses: list[Pose] = []
+        if self.background is not None:
+            for det, pose in self._people(image, hsv, view, frame):
+                detections.append(det)
+                poses.append(pose)
+        return FrameResult(tuple(detections), tuple(poses))
+
+    def _cups(self, image: np.ndarray, hsv: np.ndarray) -> list[_Candidate]:
+        p = self.params
+        found: list[_Candidate] = []
+        for name, mask in colour_masks(hsv, p.colour).items():
+            contours, _ = cv2.findContours(mask, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
+            for contour in contours:
+                x, y, w, h = cv2.boundingRect(contour)
+                if not (p.cup_area[0] <= w * h and p.cup_aspect[0] <= h / w <= p.cup_aspect[1]):
+                    continue
+                candidate = self._describe_cup(image, hsv, mask, contour, (x, y, w, h), name)
+                if candidate is not None:
+                    found.append(candidate)
+        if not found:
+            return []
+        boxes = np.array([[c.box[0], c.box[1], c.box[0] + c.box[2], c.box[1] + c.box[3]] for c in found], np.float32)
+        keep = nms(boxes, np.array([c.score for c in found], np.float32), p.cup_nms_iou)
+        return [found[i] for i in keep]
+
+    def _describe_cup(self, image: np.ndarray, hsv: np.ndarray, mask: np.ndarray, contour: np.ndarray,
+                      box: tuple[int, int, int, int], name: str) -> _Candidate | None:
+        """Area and contrast tests, score, attributes and feature of one colour component.
+
+        The component is the filled outer contour (holes such as a highlight are
+        kept inside the cup); the ring is the rest of a box padded by half its size.
+        """
+        x, y, w, h = box
+        pad = max(2, (max(w, h) + 1) // 2)
+        x0, y0 = max(0, x - pad), max(0, y - pad)
+        x1, y1 = min(image.shape[1], x + w + pad), min(image.shape[0], y + h + pad)
+        blob = np.zeros((y1 - y0, x1 - x0), np.uint8)
+        cv2.drawContours(blob, [contour], -1, 255, -1, offset=(-x0, -y0))
+        area = cv2.countNonZero(blob & mask[y0:y1, x0:x1])
+        if not self.params.cup_area[0] <= area <= self.params.cup_area[1]:
+            return None
+        lab = cv2.cvtColor(image[y0:y1, x0:x1], cv2.COLOR_BGR2Lab)
+        inside, ring = lab[blob > 0], lab[blob == 0]
+        if len(ring) == 0:
+            return None
+        contrast = float(np.linalg.norm(inside.mean(axis=0) - ring.mean(axis=0)))
+        if contrast < self.params.min_contrast:
+            return None
+        colour = colour_probabilities(inside, self.params.colour.sigma)
+        score = float(np.clip(0.25 + 0.45 * colour[name] + 0.3 * min(1.0, contrast / 40.0), 0.0, 1.0))
+        hsv_roi = hsv[y0:y1, x0:x1]
+        material = self.material.probabilities(hsv_roi, blob)
+        return _Candidate(box, score, colour, material, hsv_histogram(hsv_roi, blob, self.params.hist_bins))
+
+    def _people(self, image: np.ndarray, hsv: np.ndarray, view: int, frame: int) -> list[tuple[Detection, Pose]]:
+        from perception.detect.people import silhouette_keypoints
+
+        assert self.background is not None  # checked by the caller
+        p, s = self.params, self.background.params.scale
+        mask = self.background.foreground(image)
+        contours, _ = cv2.findContours(mask, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
+        out = []
+        for contour in contours:
+            x, y, w, h = cv2.boundingRect(contour)
+            if w * h < p.person_area * s * s or h < p.person_height * s:
+                continue
+            blob = np.zeros((h, w), np.uint8)
+            cv2.drawContours(blob, [contour], -1, 255, -1, offset=(-x, -y))
+            blob &= mask[y:y + h, x:x + w]
+            area = cv2.countNonZero(blob)
+            if area < p.person_area * s * s:
+                continue
+            box = (x / s, y / s, w / s, h / s)
+            score = float(np.clip(0.5 + 0.5 * area / (w * h), 0.0, 1.0))
+            x0, y0, x1, y1 = (round(v) for v in (box[0], box[1], box[0] + box[2], box[1] + box[3]))
+            full = cv2.resize(blob, (x1 - x0, y1 - y0), interpolation=cv2.INTER_NEAREST)
+            feature = hsv_histogram(hsv[y0:y1, x0:x1], full, p.hist_bins)
+            det = Detection(view, frame, box, score, "person", {}, feature)
+            out.append((det, Pose(view, frame, box, score, silhouette_keypoints(blob, box), feature)))
+        return out
