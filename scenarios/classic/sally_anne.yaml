@@ -53,5 +53,11 @@ queries:
     expect: [{R: room}]
   - query: "believes(anne, in(sally, R)) @ 3"     # exit witnessed: Anne believes Sally nowhere
     expect: []
+  - query: "believes(anne, out(sally)) @ 3"
+    expect: yes
+  - query: "out(sally) @ 3"
+    expect: yes
+  - query: "believes(anne, out(sally))"
+    expect: no
   - query: "believes(anne, in(sally, R))"
     expect: [{R: room}]

@@ -47,6 +47,10 @@ queries:
     expect: [{V: smarties}]
   - query: "believes(friend, at(tube, P)) @ 1"     # friend not yet in the room
     expect: []
+  - query: "out(friend) @ 0"                        # absent from `initial.in`: in no room
+    expect: yes
+  - query: "out(friend)"
+    expect: no
   - query: "believes(friend, at(tube, P))"
     expect: [{P: table}]
   - query: "believes(child, at(tube, P)) @ 0"

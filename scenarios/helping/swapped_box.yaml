@@ -49,7 +49,9 @@ queries:
     expect: [{V: milk}]
   - query: "should_give(bob, O)"
     expect: [{O: m1}]
-  - query: "should_give(bob, O) @ 3"
+  - query: "should_give(bob, O) @ 3"      # reach at step 3 <= 3 counts; beliefs at 3 as at 4
+    expect: [{O: m1}]
+  - query: "should_give(bob, O) @ 2"
     expect: []
   - query: "should_give(alice, O)"
     expect: []
