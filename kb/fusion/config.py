@@ -54,16 +54,32 @@ class FusionConfig:
     missed_cost : float
         Energy of an entity having no proposal in a view where it should be visible.
     gate : float
-        Pairs whose energy exceeds this are forbidden (``inf``) before assignment.
+        Object pairs farther apart than this (E_S, metres) are forbidden (``inf``).
+    agent_gate : float
+        The same for agents, metres.
+    object_z : float
+        Height (metres) of the plane on which new or put-down objects are back-projected.
+    hand_z : float
+        Height (metres) given to a carried object.
+    reach : float
+        Horizontal distance (metres) within which an agent can take or hold an object.
+    take_after : int
+        Frames an object must be missing where it should be visible, with an agent
+        within reach, before it becomes held by that agent.
     transition : numpy.ndarray
         (2, 2) state-transition probabilities of E_ST (see :func:`fit_transition_probabilities`).
     """
 
     weights: EnergyWeights = field(default_factory=EnergyWeights)
     tau: float = 0.25
-    new_entity_cost: float = 4.0
-    missed_cost: float = 2.0
-    gate: float = 6.0
+    new_entity_cost: float = 6.0
+    missed_cost: float = 1.0
+    gate: float = 1.0
+    agent_gate: float = 1.5
+    object_z: float = 0.75
+    hand_z: float = 1.0
+    reach: float = 0.8
+    take_after: int = 2
     transition: np.ndarray = field(default_factory=_default_transition)
 
 
