@@ -111,6 +111,15 @@ class FrameSource:
     def __iter__(self) -> Iterator[Frame]:
         raise NotImplementedError  # pragma: no cover - implemented by subclasses
 
+    def read(self, index: int) -> np.ndarray:
+        """The (H, W, 3) uint8 BGR image of frame ``index`` (random access)."""
+        raise NotImplementedError  # pragma: no cover - implemented by subclasses
+
+    def sample(self, count: int) -> list[np.ndarray]:
+        """Up to ``count`` frames evenly spaced over the view (e.g. for a background median)."""
+        indices = np.unique(np.linspace(0, self.length - 1, min(count, self.length)).round().astype(int))
+        return [self.read(int(i)) for i in indices]
+
 
 class ImageFolder(FrameSource):
     """A folder of still images, one per frame."""
@@ -123,12 +132,17 @@ class ImageFolder(FrameSource):
         super().__init__(view, path, len(files), np.arange(len(files)) / fps if times is None else times)
         self.files = files
 
+    def read(self, index: int) -> np.ndarray:
+        image = cv2.imread(str(self.files[index]), cv2.IMREAD_COLOR)
+        if image is None:
+            raise PerceptionInputError(f"{self.files[index]}: unreadable or corrupt image "
+                                       f"(view {self.view}, frame {index})")
+        return image
+
     def __iter__(self) -> Iterator[Frame]:
         shape = None
-        for index, file in enumerate(self.files):
-            image = cv2.imread(str(file), cv2.IMREAD_COLOR)
-            if image is None:
-                raise PerceptionInputError(f"{file}: unreadable or corrupt image (view {self.view}, frame {index})")
+        for index in range(len(self.files)):
+            file, image = self.files[index], self.read(index)
             if shape is not None and image.shape != shape:
                 raise PerceptionInputError(f"{file}: image is {image.shape[1]}x{image.shape[0]}; expected "
                                            f"{shape[1]}x{shape[0]} like the earlier frames of view {self.view}")
@@ -159,6 +173,18 @@ class VideoFile(FrameSource):
         if not capture.isOpened():
             raise PerceptionInputError(f"{path}: cannot open as video (corrupt file or unsupported codec)")
         return capture
+
+    def read(self, index: int) -> np.ndarray:
+        capture = self._open(self.path)
+        try:
+            capture.set(cv2.CAP_PROP_POS_FRAMES, index)
+            ok, image = capture.read()
+        finally:
+            capture.release()
+        if not ok:
+            raise PerceptionInputError(f"{self.path}: frame {index} cannot be decoded (view {self.view}, "
+                                       f"{self.length} frames announced)")
+        return image
 
     def __iter__(self) -> Iterator[Frame]:
         capture = self._open(self.path)

@@ -55,8 +55,8 @@ def _progress(steps: Iterator, length: int, hide: bool, label: str) -> Iterator:
 
 @perception.command("detect")
 @click.argument("views", nargs=-1, required=True, type=click.Path(path_type=Path))
-@click.option("--detector", "detector_yaml", required=True, type=click.Path(path_type=Path),
-              help="Detector model YAML (its 'model:' names the .onnx file).")
+@click.option("--detector", "detector_yaml", type=click.Path(path_type=Path),
+              help="Detector model YAML (its 'model:' names the .onnx file); default: the built-in detector.")
 @click.option("--pose", "pose_yaml", type=click.Path(path_type=Path), help="Top-down pose model YAML.")
 @click.option("--reid", "reid_yaml", type=click.Path(path_type=Path), help="Re-id embedder YAML.")
 @click.option("--attributes", "attr_yaml", type=click.Path(path_type=Path), help="Attribute classifier YAML.")
@@ -68,27 +68,45 @@ def _progress(steps: Iterator, length: int, hide: bool, label: str) -> Iterator:
 def detect(views: tuple[Path, ...], detector_yaml: Path, pose_yaml: Path | None, reid_yaml: Path | None,
            attr_yaml: Path | None, sync: str, strict: bool, fps: float, output_file: Path,
            hide_progress: bool) -> None:
-    """Run user ONNX models over VIEWS (video files or image folders, one per view).
+    """Detect cups and people in VIEWS (video files or image folders, one per view).
 
-    Writes one JSON line per detection or pose; prints the sync report and the count.
+    The built-in OpenCV detector runs unless --detector gives a user ONNX model
+    (then --pose, --reid and --attributes may add models). Writes one JSON line
+    per detection or pose; prints the sync report and the count.
 
     \b
     $ beliefkb perception detect cam0.avi cam1.avi --detector det.yaml -o dets.jsonl
     synchronised by index (truncate): 300 steps from view 0: 300 frames, view 1: 300 frames; frames dropped per view: [0, 0]
     1234 records written to dets.jsonl
     """
-    from perception.onnx import load_backend
-    from perception.onnx.pipeline import Models, run_models, write_jsonl
+    from perception.onnx.pipeline import write_jsonl
     from perception.readers import open_view, synchronise
+
+    sources = [open_view(path, view, fps) for view, path in enumerate(views)]
+    run = _builtin_runner(sources) if detector_yaml is None else _onnx_runner(
+        detector_yaml, pose_yaml, reid_yaml, attr_yaml)
+    report, steps = synchronise(sources, by=sync, policy="strict" if strict else "truncate")
+    click.echo(report.describe())
+    count = write_jsonl(output_file, run(_progress(steps, report.steps, hide_progress, "detect")))
+    click.echo(f"{count} records written to {output_file}")
+
+
+def _builtin_runner(sources):  # type: ignore[no-untyped-def]
+    from perception.detect.run import detectors_for_views, run_builtin
+
+    detectors = detectors_for_views(sources)
+    return lambda steps: run_builtin(steps, detectors)
+
+
+def _onnx_runner(detector_yaml: Path, pose_yaml: Path | None, reid_yaml: Path | None,
+                 attr_yaml: Path | None):  # type: ignore[no-untyped-def]
+    from perception.onnx import load_backend
+    from perception.onnx.pipeline import Models, run_models
 
     optional = zip((pose_yaml, reid_yaml, attr_yaml), ("pose", "reid", "attributes"), strict=True)
     models = Models(load_backend(detector_yaml, task="detector"),
                     *(load_backend(y, task=t) if y else None for y, t in optional))
-    sources = [open_view(path, view, fps) for view, path in enumerate(views)]
-    report, steps = synchronise(sources, by=sync, policy="strict" if strict else "truncate")
-    click.echo(report.describe())
-    count = write_jsonl(output_file, run_models(_progress(steps, report.steps, hide_progress, "detect"), models))
-    click.echo(f"{count} records written to {output_file}")
+    return lambda steps: run_models(steps, models)
 
 
 COMMANDS.append(perception)

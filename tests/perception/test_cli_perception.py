@@ -73,3 +73,27 @@ def test_detect_refuses_yaml_of_other_task(script_runner, tmp_path):
                                 "-o", str(tmp_path / "d.jsonl")])
     assert result.returncode == 2
     assert "pose.yaml: task: found 'pose'; expected 'detector' here" in result.stderr
+
+
+def test_detect_builtin_by_default(script_runner, tmp_path):
+    from synthetic import background, draw_cup, draw_person
+
+    folder = tmp_path / "cam"
+    folder.mkdir()
+    for i in range(7):
+        image = background()
+        draw_cup(image, 250, 262, "red")
+        if i >= 5:      # the person walks in late: the median background stays empty
+            draw_person(image, 100 + 10 * i, 150, 220)
+        cv2.imwrite(str(folder / f"{i}.png"), image)
+    out = tmp_path / "dets.jsonl"
+    result = script_runner.run(["beliefkb", "perception", "detect", str(folder), "-o", str(out), "--hide-progress"])
+    assert result.returncode == 0, result.stderr
+    rows = [json.loads(line) for line in out.read_text().splitlines()]
+    cups = [r for r in rows if r.get("label") == "cup"]
+    people = [r for r in rows if r.get("label") == "person"]
+    poses = [r for r in rows if r["kind"] == "pose"]
+    assert [r["frame"] for r in cups] == list(range(7))
+    assert all(max(r["attributes"]["colour"], key=r["attributes"]["colour"].get) == "red" for r in cups)
+    assert [r["frame"] for r in people] == [5, 6]
+    assert [r["frame"] for r in poses] == [5, 6]

@@ -145,3 +145,12 @@ def test_corrupt_image_and_missing_inputs(tmp_path):
     (tmp_path / "empty").mkdir()
     with pytest.raises(PerceptionInputError, match=r"empty: no image files"):
         open_view(tmp_path / "empty", 0)
+
+
+def test_sample_spreads_over_the_view(tmp_path):
+    folder = open_view(_folder(tmp_path / "f", 10), 0)
+    assert [round(float(im.mean())) for im in folder.sample(4)] == [0, 30, 60, 90]   # frames 0, 3, 6, 9
+    video = open_view(_video(tmp_path / "v.avi", 10), 1)
+    values = [round(float(im.mean())) for im in video.sample(3)]                   # frames 0, 4, 9 (x 20)
+    assert all(abs(v - e) <= 2 for v, e in zip(values, [0, 80, 180], strict=True))
+    assert len(folder.sample(50)) == 10
