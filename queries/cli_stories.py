@@ -17,7 +17,7 @@ from collections.abc import Iterable, Sequence
 
 import click
 
-from queries.stories.answer import StoryAnswer, answer_story, benchmark_rules
+from queries.stories.answer import StoryAnswer, answer_story, benchmark_rules, load_rules
 from queries.stories.model import Story
 from queries.stories.scoring import accuracy_by, format_breakdown, is_correct
 
@@ -26,15 +26,22 @@ log = logging.getLogger(__name__)
 _FILE = click.Path(exists=True, dir_okay=False)
 
 
-def _solve(stories: Sequence[Story], rules: Sequence[str], hide_progress: bool
-           ) -> list[StoryAnswer]:
-    """Answer every story (one solve each), with a progress bar on a TTY."""
+def _solve(stories: Sequence[Story], paths: Sequence[str], hide_progress: bool,
+           explain: str | int | None) -> list[StoryAnswer]:
+    """Answer every story (one solve each), with a progress bar on a TTY.
+
+    Only the story holding question ``explain`` is solved with explanations.
+    """
+    rules = load_rules(paths)
+    if explain is not None and not any(q.key == explain for s in stories for q in s.questions):
+        raise click.BadParameter(f"no question {explain!r} in the file", param_hint="--explain")
     answers: list[StoryAnswer] = []
     show = not hide_progress and sys.stderr.isatty()
     with click.progressbar(stories, label="stories", file=sys.stderr,
                            hidden=not show) as bar:
         for story in bar:
-            answers.extend(answer_story(story, rules))
+            wanted = any(q.key == explain for q in story.questions)
+            answers.extend(answer_story(story, rules, explain=wanted))
     return answers
 
 
@@ -67,10 +74,7 @@ def _report(answers: Sequence[StoryAnswer], keys: Sequence[str], seconds: float)
 
 def _explain(answers: Sequence[StoryAnswer], key: str | int) -> None:
     """Print the explanation of the question named ``key`` on stderr."""
-    found = [a for a in answers if a.question.key == key]
-    if not found:
-        raise click.BadParameter(f"no question {key!r} in the file", param_hint="--explain")
-    a = found[0]
+    a = next(a for a in answers if a.question.key == key)
     click.echo(f"question {key}: {a.question.text}  ->  {a.answer}", err=True)
     click.echo(f"query: {a.question.query}", err=True)
     if a.explanation is None:
@@ -105,7 +109,7 @@ def tomi(file: str, trace: str | None, extra: tuple[str, ...], strict: bool, ski
 
     start = time.perf_counter()
     stories = read_tomi(file, skip_unknown=skip_unknown, trace=trace)
-    answers = _solve(stories, _rules("tomi", strict, extra), hide_progress)
+    answers = _solve(stories, _rules("tomi", strict, extra), hide_progress, explain)
     _write((json.dumps({"story": a.question.key, "question": a.question.text,
                         "answer": a.answer}, sort_keys=True) for a in answers), output_file)
     _report(answers, ["qtype", "story_type"] if trace else ["qtype"],
@@ -134,10 +138,10 @@ def hitom(file: str, extra: tuple[str, ...], strict: bool, skip_unknown: bool,
 
     start = time.perf_counter()
     stories = read_hitom(file, skip_unknown=skip_unknown)
-    answers = _solve(stories, _rules("hitom", strict, extra), hide_progress)
+    answers = _solve(stories, _rules("hitom", strict, extra), hide_progress, explain)
     _write((json.dumps({"id": a.question.key, "answer": a.answer}, sort_keys=True)
             for a in answers), output_file)
-    _report(answers, ["order", "condition", "length"], time.perf_counter() - start)
+    _report(answers, ["order", "condition", "condition_order", "length"], time.perf_counter() - start)
     if explain is not None:
         _explain(answers, explain)
 

@@ -1,9 +1,9 @@
 """Answer story questions with the rule base: one solve per story, every question from it.
 
 :func:`answer_story` builds the knowledge base of one story (core rules plus the given
-scenario rule files), asks all its questions in one ``ask_many`` call and takes the binding
-of ``P`` as each answer. :func:`benchmark_rules` finds a benchmark's rule file
-(``rules/scenarios/<name>.lp``) as package data.
+scenario rule files, parsed once for all stories by :func:`load_rules`), asks all its
+questions in one ``ask_many`` call and takes the binding of ``P`` as each answer.
+:func:`benchmark_rules` finds a benchmark's rule file (``rules/scenarios/<name>.lp``).
 """
 
 from __future__ import annotations
@@ -11,13 +11,14 @@ from __future__ import annotations
 import logging
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
-from importlib.resources import files
 from typing import Any
 
-from kb.errors import RuleFileError
+from kb.scenario import validate
+from queries.engine import KB
 from queries.stories.model import Story, StoryQuestion
+from rules.loader import RuleFile, load_rule_file, scenario_rule_path
 
-__all__ = ["StoryAnswer", "answer_stories", "answer_story", "benchmark_rules"]
+__all__ = ["StoryAnswer", "answer_stories", "answer_story", "benchmark_rules", "load_rules"]
 
 log = logging.getLogger(__name__)
 
@@ -35,12 +36,8 @@ class StoryAnswer:
 
 
 def benchmark_rules(name: str) -> str:
-    """Path of ``rules/scenarios/<name>.lp`` (package data)."""
-    path = files("rules").joinpath("scenarios", f"{name}.lp")
-    if not path.is_file():
-        raise RuleFileError(f"rules/scenarios/{name}.lp: not found in the installed package; "
-                            "expected it beside the core rule files")
-    return str(path)
+    """Path of the shipped ``rules/scenarios/<name>.lp`` (package data)."""
+    return str(scenario_rule_path(name))
 
 
 def _pick(story: Story, question: StoryQuestion, answers: Sequence[Any]) -> StoryAnswer:
@@ -55,16 +52,26 @@ def _pick(story: Story, question: StoryQuestion, answers: Sequence[Any]) -> Stor
     return StoryAnswer(question, story.spelling.get(chosen, chosen), explanation)
 
 
-def answer_story(story: Story, rules: Sequence[str] = ()) -> list[StoryAnswer]:
-    """Solve one story once and answer each of its questions, in order."""
-    from queries.engine import KB
+def load_rules(paths: Sequence[str]) -> tuple[RuleFile, ...]:
+    """Parse scenario and user rule files once, to be shared by every story."""
+    return tuple(load_rule_file(path) for path in paths)
 
-    kb = KB.from_scenario(story.scenario, rules=list(rules))
-    results = kb.ask_many([q.query for q in story.questions])
+
+def answer_story(story: Story, rules: Sequence[RuleFile] = (), *,
+                 explain: bool = False) -> list[StoryAnswer]:
+    """Solve one story once and answer each of its questions, in order.
+
+    ``rules`` are parsed rule files (:func:`load_rules`), added to the core rule base;
+    ``explain`` also collects each answer's explanation (a larger program).
+    """
+    validate(story.scenario)
+    kb = KB(scenario=story.scenario, rule_files=tuple(rules))
+    results = kb.ask_many([q.query for q in story.questions], explain=explain)
     return [_pick(story, q, answers) for q, answers in zip(story.questions, results, strict=True)]
 
 
-def answer_stories(stories: Iterable[Story], rules: Sequence[str] = ()) -> Iterator[StoryAnswer]:
+def answer_stories(stories: Iterable[Story], rules: Sequence[RuleFile] = ()
+                   ) -> Iterator[StoryAnswer]:
     """Answers to every question of every story, in input order."""
     for story in stories:
         yield from answer_story(story, rules)

@@ -151,9 +151,10 @@ def _story(group: list[tuple[int, dict[str, Any]]], index0: int, source: str,
     for offset, (lineno, record) in enumerate(group):
         where = f"{source}:{lineno}"
         order, query = hitom_question(record["question"].strip(), where)
-        labels = {"order": str(order),
-                  "condition": "tell" if record.get("tell") else "no_tell",
-                  "length": str(record.get("story_length", "?"))}
+        condition = "tell" if record.get("tell") else "no_tell"
+        labels = {"order": str(order), "condition": condition,
+                  "length": str(record.get("story_length", "?")),
+                  "condition_order": f"{condition}/{order}"}
         gold = record.get("answer")
         questions.append(StoryQuestion(index0 + offset, record["id"], record["question"],
                                        query, f"order_{order}",

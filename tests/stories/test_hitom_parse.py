@@ -59,7 +59,8 @@ def test_every_sentence_form_becomes_its_events() -> None:
     # the claimed container is put in the room of the object's real container
     assert {p: s.room for p, s in sc.places.items()} == {
         "green_bucket": "front_yard", "red_box": "front_yard", "blue_pantry": "front_yard"}
-    assert story.questions[0].labels == {"order": "0", "condition": "tell", "length": "1"}
+    assert story.questions[0].labels == {"order": "0", "condition": "tell", "length": "1",
+                                         "condition_order": "tell/0"}
 
 
 @pytest.mark.parametrize(("question", "order", "query"), [
