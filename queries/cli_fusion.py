@@ -1,4 +1,4 @@
-"""Fusion commands: ``beliefkb track`` (single-view tracker on MOTChallenge detections).
+"""Fusion commands: ``beliefkb track`` (single-view tracker), ``beliefkb bench fusion``.
 
 Exports ``COMMANDS`` (top-level commands) and ``BENCH_COMMANDS`` (subcommands of
 ``beliefkb bench``), attached by :func:`queries.cli._attach`.
@@ -6,8 +6,12 @@ Exports ``COMMANDS`` (top-level commands) and ``BENCH_COMMANDS`` (subcommands of
 
 from __future__ import annotations
 
+import json
 import logging
+import os
+import tempfile
 import time
+from pathlib import Path
 
 import click
 
@@ -45,5 +49,45 @@ def track_command(detections: str, out: str, max_gap: int) -> None:
     )
 
 
+def _write_json(path: str, data: dict) -> None:
+    """Write ``data`` as sorted-key JSON, atomically (temp file + rename)."""
+    target = Path(path)
+    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.")
+    with os.fdopen(fd, "w", encoding="utf-8") as handle:
+        json.dump(data, handle, indent=1, sort_keys=True)
+    os.replace(tmp, target)
+
+
+@click.command("fusion")
+@click.option("--views", type=click.IntRange(1), default=4, show_default=True)
+@click.option("--objects", type=click.IntRange(1), default=16, show_default=True)
+@click.option("--agents", type=click.IntRange(0), default=3, show_default=True)
+@click.option("--frames", type=click.IntRange(1), default=500, show_default=True)
+@click.option("--seed", type=int, default=0, show_default=True)
+@click.option(
+    "--json", "json_path", type=click.Path(dir_okay=False), help="Write the figures here."
+)
+def bench_fusion_command(views: int, objects: int, agents: int, frames: int, seed: int,
+                         json_path: str | None) -> None:  # fmt: skip
+    """Time multi-view fusion on synthetic proposals (generation not timed).
+
+    The input is the harness's own synthetic scene (queries/bench_fusion.py), not the
+    simulator's detections. Prints one summary line; --json writes all figures.
+
+    \b
+    $ beliefkb bench fusion --views 1 --objects 4 --agents 1 --frames 20
+    1 views x 20 frames, 4 objects, 1 agents: ... view-frames/s, peak RSS ... MiB
+    """
+    from queries.bench_fusion import run_fusion_bench
+
+    result = run_fusion_bench(views, objects, agents, frames, seed)
+    if json_path:
+        _write_json(json_path, result)
+    click.echo(
+        f"{views} views x {frames} frames, {objects} objects, {agents} agents: "
+        f"{result['view_frames_per_s']:.0f} view-frames/s, peak RSS {result['peak_rss_mb']:.0f} MiB"
+    )
+
+
 COMMANDS: list[click.Command] = [track_command]
-BENCH_COMMANDS: list[click.Command] = []
+BENCH_COMMANDS: list[click.Command] = [bench_fusion_command]
