@@ -109,4 +109,41 @@ def _onnx_runner(detector_yaml: Path, pose_yaml: Path | None, reid_yaml: Path | 
     return lambda steps: run_models(steps, models)
 
 
+@click.command("detect")
+@click.argument("view", type=click.Path(path_type=Path))
+@click.option("--frames", type=int, default=300, show_default=True, help="Frames to time (from the start).")
+@click.option("--json", "as_json", is_flag=True, help="Print the figures as one JSON object.")
+def bench_detect(view: Path, frames: int, as_json: bool) -> None:
+    """Time the built-in detector on one VIEW (video file or image folder), one core.
+
+    \b
+    $ beliefkb bench detect cam0.avi --frames 300
+    300 frames 640x480: detect 2.10 s (142.9 frames/s), read 0.41 s
+    """
+    import json
+    import time
+
+    import cv2
+
+    from perception.detect.run import detectors_for_views
+    from perception.detect.timing import time_detector
+    from perception.readers import open_view
+
+    cv2.setNumThreads(1)
+    source = open_view(view, 0)
+    detector = detectors_for_views([source])[0]
+    start, images = time.perf_counter(), []
+    for frame in source:
+        images.append(frame.image)
+        if len(images) >= frames:
+            break
+    timing = time_detector(detector, images, read_s=time.perf_counter() - start)
+    if as_json:
+        click.echo(json.dumps(timing.as_dict(), sort_keys=True))
+    else:
+        click.echo(f"{timing.frames} frames {timing.width}x{timing.height}: detect {timing.detect_s:.2f} s "
+                   f"({timing.fps:.1f} frames/s), read {timing.read_s:.2f} s")
+
+
 COMMANDS.append(perception)
+BENCH_COMMANDS.append(bench_detect)

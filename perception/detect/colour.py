@@ -48,15 +48,21 @@ class ColourParams:
 
 
 def colour_masks(hsv: np.ndarray, params: ColourParams) -> dict[str, np.ndarray]:
-    """(H, W, 3) uint8 HSV -> one (H, W) uint8 0/255 mask per colour name."""
+    """(H, W, 3) uint8 HSV -> one (H, W) uint8 0/255 mask per colour name.
+
+    Thresholds are applied per channel (single-channel operations are several
+    times faster than a three-channel ``inRange``) and combined.
+    """
     p = params
-    red = cv2.inRange(hsv, (0, p.sat_min, p.val_min), (p.red_hue, 255, 255))
-    red |= cv2.inRange(hsv, (180 - p.red_hue, p.sat_min, p.val_min), (180, 255, 255))
+    hue, sat, val = cv2.split(hsv)
+    bright = cv2.compare(val, p.val_min, cv2.CMP_GE)
+    red_hue = cv2.compare(hue, p.red_hue, cv2.CMP_LE) | cv2.compare(hue, 180 - p.red_hue, cv2.CMP_GE)
+    blue_hue = cv2.inRange(hue, p.blue_hue[0], p.blue_hue[1])
     return {
-        "red": red,
-        "blue": cv2.inRange(hsv, (p.blue_hue[0], p.sat_min - 40, p.val_min), (p.blue_hue[1], 255, 255)),
-        "white": cv2.inRange(hsv, (0, 0, p.white_val), (180, p.grey_sat, 255)),
-        "black": cv2.inRange(hsv, (0, 0, 0), (180, 255, p.black_val)),
+        "red": red_hue & cv2.compare(sat, p.sat_min, cv2.CMP_GE) & bright,
+        "blue": blue_hue & cv2.compare(sat, p.sat_min - 40, cv2.CMP_GE) & bright,
+        "white": cv2.compare(sat, p.grey_sat, cv2.CMP_LE) & cv2.compare(val, p.white_val, cv2.CMP_GE),
+        "black": cv2.compare(val, p.black_val, cv2.CMP_LE),
     }
 
 
@@ -79,11 +85,9 @@ def colour_probabilities(lab_pixels: np.ndarray, sigma: float) -> dict[str, floa
     if len(lab_pixels) == 0:
         return {c: 1.0 / len(COLOURS) for c in COLOURS}
     diff = (lab_pixels.astype(np.float32)[:, None, :] - _LAB_PROTOTYPES[None]) * _LAB_WEIGHTS
-    logits = -np.einsum("ncd,ncd->nc", diff, diff) / (2.0 * sigma * sigma)
-    logits -= logits.max(axis=1, keepdims=True)
-    probs = np.exp(logits)
-    probs /= probs.sum(axis=1, keepdims=True)
-    mean = probs.mean(axis=0)
+    logits = (diff * diff).sum(axis=2) * np.float32(-0.5 / (sigma * sigma))
+    probs = np.exp(logits - logits.max(axis=1, keepdims=True))
+    mean = (probs / probs.sum(axis=1, keepdims=True)).mean(axis=0)
     return {c: float(p) for c, p in zip(COLOURS, mean, strict=True)}
 
 
