@@ -61,3 +61,15 @@ queries:
     expect: no
   - query: "believes(anne, in(sally, R))"
     expect: [{R: room}]
+  - query: "believes(sally, believes(sally, at(marble, P)))"   # [sally, sally] is [sally]
+    expect: [{P: basket}]
+  - query: "false_belief(A, marble)"
+    expect: [{A: sally}]
+  - query: "believes(A, at(marble, basket))"
+    expect: [{A: sally}]
+  - query: "believes(A, at(marble, P))"
+    expect: [{A: sally, P: basket}, {A: anne, P: box}]
+  - query: "at(O, P)"
+    expect: [{O: marble, P: box}]
+  - query: "believes(anne, believes(A, at(marble, box)))"   # only anne's own chain
+    expect: [{A: anne}]

@@ -4,7 +4,7 @@ description: >
   precondition (docs/semantics.md, event table) and changes neither the world nor anybody's
   beliefs: an announcement by someone in no room, a peek into a place in another room, setting,
   reaching for, moving and swapping objects in another room, leaving a room one is not in, a
-  take by someone in no room. A failed reach does not count for should_give. A final,
+  take by someone in no room, a swap of an object with itself. A failed reach does not count for should_give. A final,
   successful peek shows the episode went on normally. Control: failed_events_control.yaml.
 # Derivation. t=0: [sally] look-around of the room: the box is closed -> no location belief;
 # [anne] look-around of the hall: shelf {cup} learned. Every chain believes content tea.
@@ -12,7 +12,7 @@ description: >
 # set(sally,cup,...) and reach(sally,cup) (cup in the hall); move(sally,marble,shelf) (shelf not
 # in her room); swap(sally,marble,cup) (cup not in her room); exit(anne,room) (anne is in the
 # hall); take(tom,marble) (tom in no room). Step 8 peek(sally,box): box B = {}, S = {marble},
-# cand = {marble} -> [sally] at(marble,box). n = 9.
+# cand = {marble} -> [sally] at(marble,box). Step 9 swap(anne,cup,cup) fails (O1 = O2). n = 10.
 agents: [sally, anne, tom]
 rooms: [room, hall]
 places:
@@ -34,6 +34,7 @@ events:
   - "exit(anne, room)"
   - "take(tom, marble)"
   - "peek(sally, box)"
+  - "swap(anne, cup, cup)"
 expect_failures:
   - "announce(tom, at(marble, shelf))"
   - "peek(sally, shelf)"
@@ -43,6 +44,7 @@ expect_failures:
   - "swap(sally, marble, cup)"
   - "exit(anne, room)"
   - "take(tom, marble)"
+  - "swap(anne, cup, cup)"
 queries:
   - query: "at(marble, P)"
     expect: [{P: box}]
