@@ -1,0 +1,49 @@
+"""Benchmark kernels of the simulator (called by ``bench/bench_sim.py`` and ``beliefkb bench sim``).
+
+Nothing here runs in the unit tests: timings belong in ``docs/performance.md``.
+"""
+
+from __future__ import annotations
+
+import logging
+import resource
+import time
+
+from perception.sim.api import build_scene
+from perception.sim.dataset import scene_seed
+from perception.sim.randomscript import random_script
+
+log = logging.getLogger(__name__)
+
+__all__ = ["peak_rss_mb", "run_detection_bench"]
+
+
+def peak_rss_mb() -> float:
+    """Peak resident set size of this process in MiB (Linux ``ru_maxrss`` is in KiB)."""
+    return round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0, 1)
+
+
+def run_detection_bench(scenes: int, frames: int, views: int, seed: int = 0) -> dict[str, float]:
+    """Time scripts + simulation + ground truth + detections for a multi-view set.
+
+    Script generation (including its false-belief check) is timed separately from
+    scene building, and both are reported; nothing is written to disk.
+    """
+    t_script = t_scene = 0.0
+    n_obj = n_pose = 0
+    for i in range(scenes):
+        t0 = time.perf_counter()
+        script = random_script(scene_seed(seed, i), frames=frames, name=f"scene_{i:02d}")
+        t1 = time.perf_counter()
+        scene = build_scene(script, seed=scene_seed(seed, i), views=views, frames=frames)
+        t2 = time.perf_counter()
+        t_script += t1 - t0
+        t_scene += t2 - t1
+        n_obj += sum(len(t) for t in scene.objects)
+        n_pose += sum(len(t) for t in scene.poses)
+        del scene
+    total = t_script + t_scene
+    vf = scenes * views * frames
+    return {"view_frames": vf, "seconds": round(total, 2), "script_seconds": round(t_script, 2),
+            "scene_seconds": round(t_scene, 2), "view_frames_per_s": round(vf / total, 1),
+            "object_detections": n_obj, "person_detections": n_pose, "peak_rss_mb": peak_rss_mb()}

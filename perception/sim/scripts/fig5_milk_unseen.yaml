@@ -1,0 +1,20 @@
+# Paper Figure 5, top (helping test): h01 enters and empties milk box b01 while h02 is
+# away; h02 comes in and reaches for b01, believing it full. h00 should hand over b00.
+name: fig5_milk_unseen
+description: milk box emptied while the recipient is away (false belief, helping)
+objects:
+  - {name: b00, kind: milk, colour: white, material: paper, content: full}
+  - {name: b01, kind: milk, colour: white, material: paper, content: full}
+  - {name: c00, kind: cup, colour: red, material: ceramic}
+  - {name: c01, kind: cup, colour: blue, material: plastic}
+agents: [h00, h01, h02]
+initial:
+  at: {b00: counter1, b01: table1, c00: table1, c01: shelf1}
+  agents: {h00: room1}
+steps:
+  - {agent: h01, do: enter, room: room1, at: 30}
+  - {agent: h01, do: empty, object: b01}
+  - {agent: h01, do: exit}
+  - {agent: h02, do: enter, room: room1, at: 520}
+  - {agent: h02, do: reach, object: b01, frames: 40}
+  - {agent: h00, do: wait, frames: 700}
