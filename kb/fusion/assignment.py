@@ -30,7 +30,7 @@ from kb.errors import IdentityResolutionError
 
 log = logging.getLogger(__name__)
 
-__all__ = ["Assignment", "resolve_identities"]
+__all__ = ["Assignment", "resolve_identities", "resolve_views"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -192,3 +192,79 @@ def _collect(rows: np.ndarray, cols: np.ndarray, padded: np.ndarray, n: int, m: 
         unmatched_entities=np.flatnonzero(~matched_e),
         unmatched_proposals=np.flatnonzero(~matched_p),
     )
+
+
+def resolve_views(
+    cost: np.ndarray,
+    view: np.ndarray,
+    missed_cost: np.ndarray,
+    new_cost: np.ndarray,
+    *,
+    frame: int = 0,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Solve the assignments of all views of one frame at once (one per view).
+
+    Parameters
+    ----------
+    cost : numpy.ndarray
+        (N, M) energies of N entities against the M proposals of all views.
+    view : numpy.ndarray
+        (M,) int64 view of each proposal; each entity takes at most one proposal per view.
+    missed_cost : numpy.ndarray
+        (N, V) price of entity ``n`` having no proposal in view ``v``.
+    new_cost : numpy.ndarray
+        (M,) price of each proposal starting a new entity.
+    frame : int
+        For error messages.
+
+    Returns
+    -------
+    pairs : numpy.ndarray
+        (K, 2) int64 ``(entity, proposal)``.
+    unmatched : numpy.ndarray
+        (M - K,) int64 proposals left to new entities.
+
+    Notes
+    -----
+    Exact shortcut: with ``r = cost - missed`` (what pairing saves), any assignment of a
+    view costs at least ``sum(missed) + sum_m min(new_m, min_n r[n, m])``. When the
+    column minima pick distinct entities within every view, that bound is reached and is
+    the optimum. Views where they collide are solved by :func:`resolve_identities`.
+    """
+    n, m = cost.shape
+    new_cost = np.asarray(new_cost, dtype=np.float64)
+    if n == 0 or m == 0:
+        return np.zeros((0, 2), dtype=np.int64), np.arange(m)
+    if not np.isfinite(missed_cost).all():
+        return _per_view(cost, view, missed_cost, new_cost, frame, np.unique(view))
+    reduced = cost - missed_cost[:, view]
+    best = reduced.argmin(axis=0)
+    take = reduced[best, np.arange(m)] < new_cost
+    counts = np.bincount(view[take] * n + best[take], minlength=1)
+    if counts.max() <= 1:
+        cols = np.flatnonzero(take)
+        return np.column_stack([best[cols], cols]).astype(np.int64), np.flatnonzero(~take)
+    bad_views = np.unique(np.flatnonzero(counts > 1) // n)
+    ok = take & ~np.isin(view, bad_views)
+    cols = np.flatnonzero(ok)
+    fast_pairs = np.column_stack([best[cols], cols]).astype(np.int64)
+    slow_pairs, _ = _per_view(cost, view, missed_cost, new_cost, frame, bad_views)
+    pairs = np.concatenate([fast_pairs, slow_pairs])
+    matched = np.zeros(m, dtype=bool)
+    matched[pairs[:, 1]] = True
+    return pairs, np.flatnonzero(~matched)
+
+
+def _per_view(cost, view, missed_cost, new_cost, frame, views) -> tuple[np.ndarray, np.ndarray]:
+    """Solve the listed views one by one with :func:`resolve_identities`."""
+    pairs = [np.zeros((0, 2), dtype=np.int64)]
+    for v in views.tolist():
+        cols = np.flatnonzero(view == v)
+        result = resolve_identities(
+            cost[:, cols], missed_cost[:, v], new_cost[cols], view=v, frame=frame
+        )
+        pairs.append(np.column_stack([result.pairs[:, 0], cols[result.pairs[:, 1]]]))
+    out = np.concatenate(pairs).astype(np.int64)
+    matched = np.zeros(cost.shape[1], dtype=bool)
+    matched[out[:, 1]] = True
+    return out, np.flatnonzero(~matched & np.isin(view, views))

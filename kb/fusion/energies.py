@@ -32,6 +32,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+import scipy as sp
 
 from kb.fusion.config import EnergyWeights
 
@@ -57,8 +58,9 @@ P_FLOOR = 1e-12
 
 def _pairwise_distance(x: np.ndarray, y: np.ndarray) -> np.ndarray:
     """Euclidean distance between the rows of ``x`` (N, D) and ``y`` (M, D) -> (N, M)."""
-    diff = x[:, None, :] - y[None, :, :]
-    return np.sqrt(np.einsum("nmd,nmd->nm", diff, diff))
+    if x.shape[1] == 0:
+        return np.zeros((len(x), len(y)))
+    return sp.spatial.distance.cdist(x, y)
 
 
 def motion_energy(

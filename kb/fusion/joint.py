@@ -1,10 +1,11 @@
 """The joint parse graph over time: per-frame MAP assignment of every view's proposals.
 
-Each frame, for each view in turn, the view's agent proposals and then its object
-proposals are assigned to the joint entities by :func:`kb.fusion.assignment.resolve_identities`
-on the energies of :mod:`kb.fusion.energies` (agents: E_{L_h}, E_A, E_S, E_D; objects:
-E_{L_o}, E_ST, E_A, E_S, E_Attr, E_D, E_C). Proposals left unmatched start new entities,
-which the next views can already match. Matched positions are back-projected to world
+Each frame, the agent proposals of all views and then their object proposals are
+assigned to the joint entities, one assignment per view, by
+:func:`kb.fusion.assignment.resolve_views` on the energies of :mod:`kb.fusion.energies`
+(agents: E_{L_h}, E_A, E_S, E_D; objects: E_{L_o}, E_ST, E_A, E_S, E_Attr, E_D, E_C),
+computed for all views at once. Proposals left unmatched start new entities; those of
+later views in the same frame may join an entity born from an earlier view. Matched positions are back-projected to world
 coordinates through the view's calibration and averaged over views; features are
 mean-pooled over views, as in the paper.
 
@@ -27,10 +28,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from kb.fusion.assignment import resolve_identities
+from kb.fusion.assignment import resolve_identities, resolve_views
+from kb.fusion.batch import CameraRig, ViewBatch, stack_views
 from kb.fusion.config import FusionConfig
-from kb.fusion.costs import CostInputs, agent_cost, expected_visible, object_cost
-from kb.fusion.views import ViewCamera, ViewProposals, ground_points
+from kb.fusion.costs import CostInputs, agent_cost, object_cost
+from kb.fusion.views import ViewProposals
 
 log = logging.getLogger(__name__)
 
@@ -89,12 +91,14 @@ class FusionResult:
 
 
 class JointFusion:
-    """Incremental fusion of synchronised views; call :meth:`step` once per frame."""
+    """Incremental fusion of synchronised views; call :meth:`step` once per frame.
 
-    def __init__(
-        self, cameras: Sequence[ViewCamera], config: FusionConfig, n_attr: int = 0
-    ) -> None:
-        self.cameras = list(cameras)
+    ``cameras`` need ``K``, ``R``, ``t``, ``width`` and ``height`` (pinhole model of
+    ``perception/calibration.py``); view ``k`` of the proposals is ``cameras[k]``.
+    """
+
+    def __init__(self, cameras: Sequence[object], config: FusionConfig, n_attr: int = 0) -> None:
+        self.rig = CameraRig(cameras)
         self.cfg = config
         self.objects = _Entities(n_attr)
         self.agents = _Entities(0)
@@ -104,62 +108,74 @@ class JointFusion:
 
     def step(self, frame: int, views: Sequence[ViewProposals]) -> None:
         """Fuse the proposals of all views at ``frame``."""
+        self.step_batch(frame, stack_views(views, 0), stack_views(views, 1))
+
+    def step_batch(self, frame: int, objects: ViewBatch, agents: ViewBatch) -> None:
+        """Fuse one frame given the stacked object and agent proposals of all views."""
         kappa_prev = self.agents.pos.copy()
-        agent_obs = [self._assign(frame, v, kind=1, kappa_prev=kappa_prev) for v in views]
-        self._update(self.agents, agent_obs)
-        object_obs = [self._assign(frame, v, kind=0, kappa_prev=kappa_prev) for v in views]
-        seen = self._update(self.objects, object_obs)
-        self._carry(kappa_prev, seen)
+        self._assign(frame, agents, 1, kappa_prev)
+        seen = self._assign(frame, objects, 0, kappa_prev)
+        self._carry(seen)
         self._take(seen)
         self._rows.append((frame, self.objects.pos.copy(), self.objects.holder.copy()))
         self._agent_rows.append((frame, self.agents.pos.copy()))
 
-    def _assign(self, frame: int, v: ViewProposals, kind: int, kappa_prev: np.ndarray):
-        """Assign one view's proposals of one kind; returns (entity, world, feature) arrays."""
-        cam = self.cameras[v.view]
+    def _assign(
+        self, frame: int, batch: ViewBatch, kind: int, kappa_prev: np.ndarray
+    ) -> np.ndarray:
+        """Assign one kind's proposals of all views, start new entities; returns the seen mask."""
         ents = self.agents if kind else self.objects
-        uv = ground_points(v.agent_box if kind else v.obj_box)
-        inputs = CostInputs(cam, uv, v, ents.pos, ents.feat, ents.attr, ents.holder,
+        inputs = CostInputs(self.rig, batch, ents.pos, ents.feat, ents.attr, ents.holder,
                             kappa_prev, self.agents.pos)  # fmt: skip
-        cost, world, world_new, new = (agent_cost if kind else object_cost)(inputs, self.cfg)
-        visible = expected_visible(cam, ents.pos) & (ents.holder == 0)
+        cost, world, new = (agent_cost if kind else object_cost)(inputs, self.cfg)
+        visible = self.rig.visible(ents.pos).T & (ents.holder == 0)[:, None]
         missed = np.where(visible, self.cfg.missed_cost, 0.0)
-        result = resolve_identities(cost, missed, new, view=v.view, frame=frame)
-        ent, prop = result.pairs[:, 0], result.pairs[:, 1]
-        pos = np.broadcast_to(world, (len(ents), len(uv), 3))[ent, prop]
-        born = result.unmatched_proposals
-        born = born[np.isfinite(world_new[born, 0])]
-        feats = v.agent_feature if kind else v.obj_feature
-        attr = np.zeros((len(born), 0), np.int64) if kind else v.obj_attr[born]
-        new_ids = ents.add(world_new[born], feats[born], attr)
-        ids = np.concatenate([ent, new_ids])
-        props = np.concatenate([prop, born])
-        rows = np.column_stack([np.full((len(ids), 3), [v.view, frame, kind]), props, ids])
+        pairs, unmatched = resolve_views(cost, batch.view, missed, new, frame=frame)
+        unmatched = unmatched[np.isfinite(world[unmatched, 0])]
+        born = self._births(ents, batch, world, unmatched, kind)
+        ids = np.concatenate([pairs[:, 0], born])
+        props = np.concatenate([pairs[:, 1], unmatched])
+        rows = np.column_stack([batch.view[props], np.full(len(ids), frame), np.full(len(ids), kind),
+                                batch.index[props], ids])  # fmt: skip
         self._assigned.append(rows)
-        return ids, np.concatenate([pos, world_new[born]]), feats[props]
+        return self._update(ents, ids, world[props], batch.feature[props])
 
-    def _update(self, ents: _Entities, obs) -> np.ndarray:
-        """Average matched positions and features over views; returns the (N,) seen mask."""
-        ids = np.concatenate([o[0] for o in obs]) if obs else np.zeros(0, np.int64)
-        seen = np.zeros(len(ents), dtype=bool)
-        if len(ids) == 0:
-            ents.missing += 1
-            return seen
-        pos = np.concatenate([o[1] for o in obs])
+    def _births(
+        self, ents: _Entities, batch: ViewBatch, world: np.ndarray, cols: np.ndarray, kind: int
+    ):
+        """Entity of each unmatched proposal: one born in an earlier view of this frame, or new."""
+        out = np.zeros(len(cols), dtype=np.int64)
+        first = len(ents)
+        for v in np.unique(batch.view[cols]).tolist():
+            sel = np.flatnonzero(batch.view[cols] == v)
+            c = cols[sel]
+            earlier = np.arange(first, len(ents))
+            dist = np.linalg.norm(ents.pos[earlier, None, :] - world[None, c, :], axis=2)
+            dist[dist > (self.cfg.agent_gate if kind else self.cfg.gate)] = np.inf
+            result = resolve_identities(dist, 0.0, self.cfg.new_entity_cost, view=v)
+            out[sel[result.pairs[:, 1]]] = earlier[result.pairs[:, 0]]
+            fresh = result.unmatched_proposals
+            attr = np.zeros((len(fresh), 0), np.int64) if kind else batch.attr[c[fresh]]
+            out[sel[fresh]] = ents.add(world[c[fresh]], batch.feature[c[fresh]], attr)
+        return out
+
+    def _update(
+        self, ents: _Entities, ids: np.ndarray, pos: np.ndarray, feat: np.ndarray
+    ) -> np.ndarray:
+        """Average positions and mean-pool features over views; returns the (N,) seen mask."""
         count = np.bincount(ids, minlength=len(ents)).astype(np.float64)
+        seen = count > 0
         total = np.zeros((len(ents), 3))
         np.add.at(total, ids, pos)
-        seen = count > 0
         ents.pos[seen] = total[seen] / count[seen, None]
-        if ents.feat is not None and ents.feat.shape[1]:
-            feat = np.concatenate([o[2] for o in obs])
+        if ents.feat is not None and ents.feat.shape[1] and len(ids):
             pooled = np.zeros_like(ents.feat)
             np.add.at(pooled, ids, feat)
             ents.feat[seen] = pooled[seen] / count[seen, None]
         ents.missing = np.where(seen, 0, ents.missing + 1)
         return seen
 
-    def _carry(self, kappa_prev: np.ndarray, seen: np.ndarray) -> None:
+    def _carry(self, seen: np.ndarray) -> None:
         """Held objects travel with their holder; a held object seen again was put down."""
         objs, agents = self.objects, self.agents
         held = objs.holder > 0
@@ -172,12 +188,10 @@ class JointFusion:
     def _take(self, seen: np.ndarray) -> None:
         """A free object missing where it should be visible, next to an agent, becomes held."""
         objs, agents = self.objects, self.agents
-        if len(agents) == 0 or len(objs) == 0:
+        cand = (objs.holder == 0) & ~seen & (objs.missing >= self.cfg.take_after)
+        if len(agents) == 0 or not cand.any():
             return
-        visible = np.zeros(len(objs), dtype=bool)
-        for cam in self.cameras:
-            visible |= expected_visible(cam, objs.pos)
-        cand = (objs.holder == 0) & ~seen & visible & (objs.missing >= self.cfg.take_after)
+        cand &= self.rig.visible(objs.pos).any(axis=0)
         dist = np.linalg.norm(objs.pos[:, None, :2] - agents.pos[None, :, :2], axis=2)
         nearest = dist.argmin(axis=1)
         take = cand & (dist[np.arange(len(objs)), nearest] <= self.cfg.reach)

@@ -99,3 +99,37 @@ def test_prefers_new_entity_when_pair_too_expensive():
     result = resolve_identities(np.array([[10.0]]), 1.0, 2.0)
     assert result.pairs.shape == (0, 2)
     assert result.cost == pytest.approx(3.0)
+
+
+def _views_total(cost, view, missed, new, pairs, unmatched):
+    total = cost[pairs[:, 0], pairs[:, 1]].sum() + new[unmatched].sum()
+    for v in range(missed.shape[1]):
+        matched = pairs[view[pairs[:, 1]] == v, 0]
+        total += missed[np.setdiff1d(np.arange(cost.shape[0]), matched), v].sum()
+    return total
+
+
+@pytest.mark.parametrize("seed", range(50))
+@pytest.mark.parametrize("spread", [0.3, 3.0])
+def test_resolve_views_matches_per_view_brute_force(seed, spread):
+    """All views at once == each view's brute-force optimum (shortcut and fallback)."""
+    from kb.fusion.assignment import resolve_views
+
+    rng = np.random.default_rng(seed)
+    n, n_views = int(rng.integers(1, 5)), int(rng.integers(1, 4))
+    sizes = rng.integers(0, 4, n_views)
+    view = np.repeat(np.arange(n_views), sizes)
+    # small spread: well-separated minima (shortcut); large: collisions (fallback)
+    cost = np.eye(n, len(view), k=0) * -1 + rng.normal(2.0, spread, (n, len(view)))
+    cost[rng.random(cost.shape) < 0.2] = np.inf
+    missed = rng.uniform(0.5, 3.0, (n, n_views))
+    new = rng.uniform(0.5, 3.0, len(view))
+    pairs, unmatched = resolve_views(cost, view, missed, new)
+    expected = sum(
+        brute_force(cost[:, view == v], missed[:, v], new[view == v]) for v in range(n_views)
+    )
+    assert _views_total(cost, view, missed, new, pairs, unmatched) == pytest.approx(expected)
+    assert len(pairs) + len(unmatched) == len(view)
+    for v in range(n_views):  # at most one proposal per entity and view
+        ents = pairs[view[pairs[:, 1]] == v, 0]
+        assert len(ents) == len(set(ents.tolist()))

@@ -1,0 +1,121 @@
+"""All views of one frame at once: stacked proposals and the camera rig as arrays.
+
+Fusion of one frame works on the proposals of every view together, so each energy is
+one array operation over (entities x all proposals of the frame) instead of one per
+view. :class:`ViewBatch` stacks the proposals of one kind (objects or agents) with the
+view index of each; :class:`CameraRig` holds every camera as arrays so that projection
+and back-projection of a whole batch are single operations.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from kb.fusion.views import ViewProposals, ground_points
+
+log = logging.getLogger(__name__)
+
+__all__ = ["CameraRig", "ViewBatch", "stack_views"]
+
+
+@dataclass(frozen=True, slots=True)
+class ViewBatch:
+    """Proposals of one kind from all views of one frame, sorted by view.
+
+    Attributes
+    ----------
+    view : numpy.ndarray
+        (M,) int64 view index of each proposal (non-decreasing).
+    uv : numpy.ndarray
+        (M, 2) float64 ground point (bottom centre of the box), pixels.
+    score : numpy.ndarray
+        (M,) float64 detection score.
+    feature : numpy.ndarray
+        (M, D) float64 appearance features (D may be 0).
+    attr_prob : tuple[numpy.ndarray, ...]
+        One (M, C_k) array of class probabilities per attribute key.
+    index : numpy.ndarray
+        (M,) int64 index of the proposal within its view.
+    """
+
+    view: np.ndarray
+    uv: np.ndarray
+    score: np.ndarray
+    feature: np.ndarray
+    attr_prob: tuple[np.ndarray, ...]
+    index: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.view)
+
+    @property
+    def attr(self) -> np.ndarray:
+        """(M, K) int64 most likely class per attribute key."""
+        if not self.attr_prob:
+            return np.zeros((len(self.view), 0), dtype=np.int64)
+        return np.column_stack([p.argmax(axis=1) for p in self.attr_prob])
+
+
+def stack_views(views: Sequence[ViewProposals], kind: int) -> ViewBatch:
+    """Stack the object (``kind=0``) or agent (``kind=1``) proposals of all views."""
+    views = sorted(views, key=lambda v: v.view)
+    boxes = [v.agent_box if kind else v.obj_box for v in views]
+    counts = [len(b) for b in boxes]
+    feats = [v.agent_feature if kind else v.obj_feature for v in views]
+    n_keys = 0 if kind or not views else len(views[0].obj_attr_prob)
+    return ViewBatch(
+        view=np.repeat([v.view for v in views], counts).astype(np.int64),
+        uv=ground_points(np.concatenate(boxes).reshape(-1, 4)) if views else np.zeros((0, 2)),
+        score=np.concatenate(
+            [v.agent_score if kind else v.obj_score for v in views] or [np.zeros(0)]
+        ),
+        feature=np.concatenate(feats) if feats else np.zeros((0, 0)),
+        attr_prob=tuple(np.concatenate([v.obj_attr_prob[k] for v in views]) for k in range(n_keys)),
+        index=np.concatenate([np.arange(c) for c in counts] or [np.zeros(0)]).astype(np.int64),
+    )
+
+
+class CameraRig:
+    """Every view's pinhole camera as arrays (cameras need ``K``, ``R``, ``t``, size).
+
+    ``ray`` (V, 3, 3) maps homogeneous pixels to world ray directions (``R^T K^-1``),
+    ``centre`` (V, 3) is each camera centre, ``P`` (V, 3, 4) each projection matrix.
+    """
+
+    def __init__(self, cameras: Sequence[object]) -> None:
+        K = np.stack([np.asarray(c.K, dtype=np.float64) for c in cameras])  # type: ignore[attr-defined]
+        R = np.stack([np.asarray(c.R, dtype=np.float64) for c in cameras])  # type: ignore[attr-defined]
+        t = np.stack([np.asarray(c.t, dtype=np.float64) for c in cameras])  # type: ignore[attr-defined]
+        self.ray = np.transpose(R, (0, 2, 1)) @ np.linalg.inv(K)
+        self.centre = -np.einsum("vji,vj->vi", R, t)
+        self.P = K @ np.concatenate([R, t[:, :, None]], axis=2)
+        self.size = np.array([[c.width, c.height] for c in cameras], dtype=np.float64)  # type: ignore[attr-defined]
+
+    def __len__(self) -> int:
+        return len(self.centre)
+
+    def backproject(self, uv: np.ndarray, view: np.ndarray, z: float) -> np.ndarray:
+        """(M, 2) pixels of views ``view`` (M,) -> (M, 3) world points on plane ``z``.
+
+        Rows whose ray does not meet the plane in front of the camera are NaN.
+        """
+        d = self.ray[view, :, :2] @ uv[:, :, None]
+        d = d[:, :, 0] + self.ray[view, :, 2]
+        c = self.centre[view]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            s = (z - c[:, 2]) / d[:, 2]
+        s[~(s > 0)] = np.nan
+        return c + s[:, None] * d
+
+    def visible(self, points: np.ndarray) -> np.ndarray:
+        """(V, N) bool: world points (N, 3) in front of each camera and inside its image."""
+        uvw = self.P[:, :, :3] @ points.T + self.P[:, :, 3:]  # (V, 3, N)
+        depth = uvw[:, 2]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            uv = uvw[:, :2] / depth[:, None]
+        inside = (uv >= 0).all(axis=1) & (uv < self.size[:, :, None]).all(axis=1)
+        return (depth > 0) & inside
