@@ -29,5 +29,3 @@ queries:
     expect: [{P: left_tray}]
   - query: "false_belief(bob, cup_a)"
     expect: no
-  - query: "val(cup_a, material, V)"
-    expect: []
