@@ -34,3 +34,5 @@ queries:
     expect: yes
   - query: "believes(anne, believes(sally, at(marble, P)))"
     expect: [{P: right_tray}]
+  - query: "believes(sally, believes(anne, at(marble, P)))"   # [sally,anne] looks around too
+    expect: [{P: right_tray}]

@@ -51,6 +51,8 @@ queries:
     expect: yes
   - query: "believes(sally, in(anne, R)) @ 2"     # implied exit from the kitchen, witnessed
     expect: []
+  - query: "believes(sally, out(anne)) @ 2"       # cleared, not out(anne): she went elsewhere
+    expect: no
   - query: "believes(sally, in(anne, R))"
     expect: [{R: kitchen}]
   - query: "believes(bob, in(anne, R)) @ 4"
