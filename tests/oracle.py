@@ -36,7 +36,7 @@ def key_of(fluent: Term) -> Key:
     name, args = fluent.name, fluent.args
     if name in ("at", "held"):
         return ("loc", str(args[0]))
-    if name == "in":
+    if name in ("in", "out"):
         return ("room", str(args[0]))
     if name == "val":
         return ("val", str(args[0]), str(args[1]))
@@ -82,7 +82,7 @@ class _World:
 
     def room(self, state: State, agent: str) -> str | None:
         fl = state.get(("room", agent))
-        return None if fl is None else str(fl.args[1])
+        return None if fl is None or fl.name == "out" else str(fl.args[1])
 
     def agents_in(self, state: State, room: str | None) -> frozenset[str]:
         return frozenset(a for a in self.scenario.agents if room and self.room(state, a) == room)
@@ -137,7 +137,7 @@ def _effects(s: State, t: Term) -> tuple[tuple[Key, Term | None], ...]:
     if t.name == "enter":
         return ((("room", a[0]), Term("in", (a[0], a[1]))),)
     if t.name == "exit":
-        return ((("room", a[0]), None),)
+        return ((("room", a[0]), Term("out", (a[0],))),)
     if t.name == "take":
         return ((("loc", a[1]), Term("held", (a[1], a[0]))),)
     if t.name in ("put", "move"):
@@ -174,9 +174,10 @@ def _judge_step(w: _World, s: State, events: list[Event]) -> tuple[list[Judged],
         elif t.name == "announce":
             listeners = wit - {str(t.args[0])}
         left = w.room(s, str(t.args[0])) if t.name == "enter" else None
-        if why is None and left is not None:  # implied exit from the room left, listed first
-            ex = Term("exit", (t.args[0], left))
-            judged.insert(0, Judged(ex, ev.time, None, _witnesses(w, s, ex), _effects(s, ex)))
+        if why is None and left is not None:  # implied exit from the room left, listed first:
+            ex = Term("exit", (t.args[0], left))  # it clears room(A), the enter then sets it
+            clear = ((("room", str(t.args[0])), None),)
+            judged.insert(0, Judged(ex, ev.time, None, _witnesses(w, s, ex), clear))
         effects = _effects(s, t) if why is None else ()
         judged.append(Judged(t, ev.time, why, wit, effects, listeners))
     nxt = dict(s)
@@ -190,8 +191,9 @@ def _judge_step(w: _World, s: State, events: list[Event]) -> tuple[list[Judged],
 
 
 def _initial_state(sc: Scenario) -> State:
-    """``init`` facts; an object's ``state`` attributes are initial ``val`` facts too."""
-    s: State = {}
+    """``init`` facts; an object's ``state`` attributes are initial ``val`` facts too, and an
+    agent with no initial room is ``out``."""
+    s: State = {("room", a): Term("out", (a,)) for a in sc.agents}
     for obj, spec in sc.objects.items():
         for k, v in spec.state.items():
             s[("val", obj, k)] = Term("val", (obj, k, v))
@@ -256,12 +258,12 @@ class OracleModel:
     def _track_chain(self, c: tuple[str, ...]) -> list[State]:
         w, sc = self._w, self.scenario
         b: State = {k: f for k, f in w.states[0].items() if k[0] == "val"}
-        rooms0 = {w.room(w.states[0], a) for a in c}
-        if len(rooms0) == 1 and None not in rooms0:
-            _observe(w, c, b, w.states[0], rooms={rooms0.pop()}, sites=set(), peeked=set())
-        for chain, fl in sc.beliefs:
+        for chain, fl in sc.beliefs:  # initial beliefs override the val defaults
             if normalize_chain(chain) == c:
                 b[key_of(fl)] = fl
+        rooms0 = {w.room(w.states[0], a) for a in c}
+        if len(rooms0) == 1 and None not in rooms0:  # then the look-around at 0
+            _observe(w, c, b, w.states[0], rooms={rooms0.pop()}, sites=set(), peeked=set())
         out = [dict(b)]
         for t, judged in enumerate(w.steps):
             b = self._update(c, dict(b), judged, t)

@@ -145,7 +145,7 @@ def _initial(ch: Chooser, agents: Sequence[str], rooms: Sequence[str], places: S
     for o in objects:
         if ch.chance(0.1):
             init.append(Term("held", (o, ch.choice(agents))))
-        elif not ch.chance(0.05):
+        else:  # kb.scenario.validate wants every object located
             init.append(Term("at", (o, ch.choice(places))))
     return init
 
@@ -161,7 +161,7 @@ def _random_chain(ch: Chooser, agents: Sequence[str], max_len: int = 4) -> tuple
 
 
 def _random_fluent(ch: Chooser, sc: Scenario) -> Term:
-    kind = ch.choice(("at", "at", "held", "in", "val"))
+    kind = ch.choice(("at", "at", "held", "in", "val"))  # out(A): see notes/differential.md
     obj = ch.choice(tuple(sc.objects))
     keys = tuple(sc.objects[obj].state)
     if kind == "val" and keys:
@@ -170,6 +170,8 @@ def _random_fluent(ch: Chooser, sc: Scenario) -> Term:
         return Term("held", (obj, ch.choice(sc.agents)))
     if kind == "in":
         return Term("in", (ch.choice(sc.agents), ch.choice(sc.rooms)))
+    if kind == "out":
+        return Term("out", (ch.choice(sc.agents),))
     return Term("at", (obj, ch.choice(tuple(sc.places))))
 
 
@@ -294,7 +296,8 @@ def _names(t: Term, sc: Scenario) -> set[str]:
 
 
 def _fluent_key(f: Term) -> tuple[str, ...]:
-    return (f.name if f.name in ("in", "val") else "loc", *map(str, f.args[: 2 if f.name == "val" else 1]))
+    kind = {"at": "loc", "held": "loc", "in": "room", "out": "room"}.get(f.name, f.name)
+    return (kind, *map(str, f.args[: 2 if f.name == "val" else 1]))
 
 
 def _compatible(e1: Term, e2: Term, sc: Scenario) -> bool:

@@ -26,16 +26,17 @@ from pathlib import Path
 import pytest
 from hypothesis import HealthCheck, given, settings
 
-sys.path.insert(0, str(Path(__file__).parent))  # when run as a script
-from oracle import OracleModel, State, track, witnessed_everything  # noqa: E402
-from strategies import random_story, stories, to_yaml  # noqa: E402
+sys.path.insert(0, str(Path(__file__).parents[1]))  # when run as a script
+from tests.oracle import OracleModel, State, track, witnessed_everything  # noqa: E402
+from tests.strategies import random_story, stories, to_yaml  # noqa: E402
 
 from kb.model import Scenario  # noqa: E402
 
 pytest.importorskip("queries.engine")
 from queries.engine import KB  # noqa: E402
 
-FLUENT_QUERIES = {"at": ("O", "P"), "held": ("O", "A"), "in": ("A", "R"), "val": ("O", "K", "V")}
+FLUENT_QUERIES = {"at": ("O", "P"), "held": ("O", "A"), "in": ("A", "R"), "out": ("A",),
+                  "val": ("O", "K", "V")}
 Answers = frozenset[frozenset[tuple[str, str]]]
 
 
@@ -112,10 +113,16 @@ def compare(sc: Scenario, seed: int = 0) -> list[Mismatch]:
     m = track(sc)
     expected = expected_answers(sc, m, seed)
     texts = list(expected)
-    got = KB.from_scenario(sc).ask_many(texts)
+    kb = KB.from_scenario(sc)
+    got = kb.ask_many(texts, explain=False)
     engine = {q: _as_set(a) for q, a in zip(texts, got, strict=True)}
     bad = [Mismatch(q, _listed(expected[q]), _listed(engine[q])) for q in texts
            if engine[q] != expected[q]]
+    failed_oracle = sorted((str(e), t) for e, t, _ in m.failed())
+    failed_engine = sorted({(e, t) for e, t, _ in kb.failures})  # one line per reason
+    if failed_oracle != failed_engine:
+        bad.append(Mismatch("failed(E, T)", [{"E": e, "T": str(t)} for e, t in failed_oracle],
+                            [{"E": e, "T": str(t)} for e, t in failed_engine]))
     return bad + _engine_invariants(sc, m, engine)
 
 
@@ -164,6 +171,19 @@ def test_engine_agrees_with_oracle(sc: Scenario) -> None:
     assert not bad, report(sc, bad)
 
 
+def _novel_value_claim(sc: Scenario) -> bool:
+    """Whether a claim or initial belief gives an object a value it never really takes
+    (the trigger of disagreement D1 in /work/notes/differential.md)."""
+    real = {(o, k, v) for o, spec in sc.objects.items() for k, v in spec.state.items()}
+    real |= {tuple(map(str, e.term.args[1:])) for e in sc.events if e.term.name == "set"}
+    claims = [f for _, f in sc.beliefs] + [e.term.args[-1] for e in sc.events
+                                           if e.term.name in ("tell", "announce")]
+    return any(f.name == "val" and tuple(map(str, f.args)) not in real for f in claims)
+
+
+MASKS = {"D1": _novel_value_claim}
+
+
 def main(argv: list[str]) -> int:
     """Script mode: compare seeded stories, print every disagreeing story as markdown."""
     import argparse
@@ -171,17 +191,22 @@ def main(argv: list[str]) -> int:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--stories", type=int, default=500)
     ap.add_argument("--start", type=int, default=0)
+    ap.add_argument("--mask", action="append", default=[], choices=sorted(MASKS),
+                    help="skip stories that trigger a known, reported disagreement")
     ns = ap.parse_args(argv)
-    n_bad = n_queries = 0
+    n_bad = n_queries = n_masked = 0
     for seed in range(ns.start, ns.start + ns.stories):
         sc = random_story(seed)
+        if any(MASKS[k](sc) for k in ns.mask):
+            n_masked += 1
+            continue
         bad = compare(sc, seed)
         n_queries += len(expected_answers(sc, track(sc), seed))
         if bad:
             n_bad += 1
             print(f"### seed {seed}\n```\n{report(sc, bad)}\n```\n")
-    print(f"{ns.stories} stories, {n_queries} queries, {n_bad} stories with disagreements",
-          file=sys.stderr)
+    print(f"{ns.stories - n_masked} stories compared ({n_masked} masked), {n_queries} queries, "
+          f"{n_bad} stories with disagreements", file=sys.stderr)
     return 1 if n_bad else 0
 
 

@@ -11,8 +11,8 @@ from collections.abc import Iterable
 import pytest
 
 from kb.model import Event, ObjectSpec, PlaceSpec, Scenario
-from oracle import normalize_chain, track, witnessed_everything
-from strategies import StoryConfig, random_story, term
+from tests.oracle import normalize_chain, track, witnessed_everything
+from tests.strategies import StoryConfig, random_story, term
 
 CUP = {"colour": "red", "kind": "cup"}
 
@@ -68,8 +68,9 @@ def test_classic_sally_anne() -> None:
     assert loc(m, ("anne", "sally"), "marble", 4) == "at(marble,basket)"
     assert loc(m, ("sally", "anne"), "marble", 4) == "at(marble,basket)"
     assert loc(m, ("sally", "anne", "sally", "anne"), "marble", 4) == "at(marble,basket)"
-    # exit clears Sally's room for everyone who saw it; her re-entry sets it again.
-    assert m.believes(("anne",), ("room", "sally"), 2) is None
+    # a witnessed exit: out(sally) for everyone who saw it; her re-entry sets in() again.
+    assert m.believes(("anne",), term("out(sally)"), 2)
+    assert m.holds(term("out(sally)"), 2)
     assert m.believes(("anne",), ("room", "sally"), 4) == term("in(sally,room)")
     assert m.believes(("sally",), term("in(anne,room)"), 2)  # inertia from the look-around at 0
 
@@ -391,3 +392,24 @@ def test_invariant_unwitnessed_steps_change_no_belief(seed: int) -> None:
                     checked += 1
                     assert m.beliefs(c, t + 1) == m.beliefs(c, t), (s, c, t)
     assert checked > 20
+
+
+def test_initial_beliefs_then_look_around_at_zero() -> None:
+    init = ["in(sally,r1)", "in(anne,r1)", "at(c1,t1)"]
+    wrong_open = [(("sally",), "at(c1,t2)")]
+    m = track(cups([], n=1, init=init, beliefs=wrong_open))
+    # t2 (open) is seen empty: retract; then c1, unaccounted for on t1, is learned.
+    assert loc(m, ("sally",), "c1", 0) == "at(c1,t1)"
+    m2 = track(cups([], n=1, init=init, beliefs=[(("sally",), "at(c1,bin)")]))
+    # the bin is closed: B = {} at t1, S = {c1}, but c1 is believed elsewhere: kept.
+    assert loc(m2, ("sally",), "c1", 0) == "at(c1,bin)"
+    assert m2.false_belief("sally", "c1", 0)
+    assert loc(m2, ("anne",), "c1", 0) == "at(c1,t1)"
+
+
+def test_agents_without_a_room_are_out() -> None:
+    m = track(cups(["enter(bob,r2)"], agents=("sally", "anne", "bob")))
+    assert m.holds(term("out(bob)"), 0)
+    assert m.holds(term("in(bob,r2)"), 1)
+    assert m.believes(("sally",), ("room", "bob"), 0) is None  # nobody sees who is nowhere
+    assert m.believes(("bob",), term("in(bob,r2)"), 1)
