@@ -38,3 +38,7 @@ queries:
     expect: no
   - query: "believes(child, believes(friend, val(tube, content, V)))"   # peek is private
     expect: [{V: smarties}]
+  - query: "val(tube, content, V)"
+    expect: [{V: pencils}]
+  - query: "at(tube, P)"
+    expect: [{P: table}]

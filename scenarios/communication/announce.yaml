@@ -42,3 +42,7 @@ queries:
     expect: [{P: basket}]
   - query: "believes(bob, believes(sally, at(marble, P)))"
     expect: [{P: basket}]
+  - query: "at(marble, P)"
+    expect: [{P: box}]
+  - query: "at(marble, P) @ 2"
+    expect: [{P: basket}]

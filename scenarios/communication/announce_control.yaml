@@ -41,3 +41,5 @@ queries:
     expect: [{P: box}]
   - query: "believes(sally, believes(anne, at(marble, P)))"   # speaker's chain not updated
     expect: [{P: basket}]
+  - query: "at(marble, P)"
+    expect: [{P: box}]

@@ -36,3 +36,7 @@ queries:
     expect: [{R: room}]
   - query: "in(sally, R)"
     expect: [{R: room}]
+  - query: "believes(sally, at(marble, P)) @ 3"
+    expect: [{P: basket}]
+  - query: "at(marble, P) @ 2"                                 # move at step 2
+    expect: [{P: basket}]

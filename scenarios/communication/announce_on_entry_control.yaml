@@ -28,3 +28,5 @@ queries:
     expect: no
   - query: "believes(anne, believes(sally, at(marble, P)))"
     expect: [{P: box}]
+  - query: "at(marble, P)"
+    expect: [{P: box}]

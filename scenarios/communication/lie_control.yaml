@@ -25,3 +25,7 @@ queries:
     expect: no
   - query: "believes(anne, believes(sally, at(marble, P)))"
     expect: [{P: basket}]
+  - query: "at(marble, P)"
+    expect: [{P: basket}]
+  - query: "believes(sally, at(marble, P)) @ 1"
+    expect: [{P: basket}]

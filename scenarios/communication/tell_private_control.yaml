@@ -40,3 +40,7 @@ queries:
     expect: [{P: basket}]
   - query: "false_belief(bob, marble)"
     expect: yes
+  - query: "at(marble, P)"
+    expect: [{P: box}]
+  - query: "in(sally, R)"
+    expect: [{R: hall}]

@@ -24,3 +24,5 @@ queries:
     expect: yes
   - query: "believes(anne, believes(bob, val(carton, content, V)))"
     expect: [{V: empty}]
+  - query: "val(carton, content, V)"
+    expect: [{V: empty}]

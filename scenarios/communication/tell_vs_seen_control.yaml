@@ -34,3 +34,5 @@ queries:
     expect: [{P: basket}]
   - query: "believes(anne, believes(sally, at(marble, P)))"
     expect: [{P: box}]
+  - query: "believes(sally, held(marble, A)) @ 2"
+    expect: [{A: anne}]

@@ -72,3 +72,5 @@ queries:
     expect: []
   - query: "false_belief(sally, cup)"
     expect: no
+  - query: "believes(sally, believes(anne, val(cup, content, V)))"   # initial vals: common knowledge
+    expect: [{V: tea}]

@@ -40,3 +40,7 @@ queries:
     expect: [{P: box}]
   - query: "believes(sally, at(marble, P)) @ 5"
     expect: []
+  - query: "false_belief(sally, cup)"
+    expect: no
+  - query: "believes(anne, believes(sally, val(cup, content, V)))"
+    expect: [{V: empty}]

@@ -39,3 +39,7 @@ queries:
     expect: yes
   - query: "believes(dan, at(m3, P))"
     expect: []
+  - query: "val(m1, content, V)"
+    expect: [{V: empty}]
+  - query: "believes(eve, believes(dan, val(m1, content, V)))"
+    expect: [{V: tea}]

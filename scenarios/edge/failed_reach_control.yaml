@@ -36,3 +36,7 @@ queries:
     expect: [{P: desk}]
   - query: "false_belief(dan, m1)"
     expect: yes
+  - query: "in(dan, R)"
+    expect: [{R: study}]
+  - query: "believes(eve, believes(dan, val(m1, content, V)))"
+    expect: [{V: tea}]

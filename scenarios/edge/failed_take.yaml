@@ -61,3 +61,5 @@ queries:
     expect: no
   - query: "in(sally, R)"
     expect: [{R: room}]
+  - query: "believes(anne, believes(sally, at(marble, P)))"
+    expect: [{P: basket}]

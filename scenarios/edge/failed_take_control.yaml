@@ -31,3 +31,5 @@ queries:
     expect: [{P: basket}]
   - query: "false_belief(sally, marble)"
     expect: yes
+  - query: "believes(anne, believes(sally, at(marble, P)))"
+    expect: [{P: basket}]

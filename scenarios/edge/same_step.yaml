@@ -34,3 +34,7 @@ queries:
     expect: []
   - query: "false_belief(sally, marble)"
     expect: no
+  - query: "believes(sally, believes(anne, held(marble, A)))"
+    expect: [{A: anne}]
+  - query: "at(marble, P) @ 1"
+    expect: [{P: basket}]

@@ -24,3 +24,7 @@ queries:
     expect: [{P: box}]
   - query: "false_belief(sally, marble)"
     expect: no
+  - query: "believes(anne, believes(sally, at(marble, P)))"
+    expect: [{P: box}]
+  - query: "believes(sally, held(marble, A)) @ 2"
+    expect: [{A: anne}]

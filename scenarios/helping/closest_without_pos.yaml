@@ -43,3 +43,9 @@ queries:
     expect: [{O: j1}, {O: j5}]
   - query: "should_give(dan, O)"
     expect: [{O: j3}]
+  - query: "val(j1, content, V)"
+    expect: [{V: empty}]
+  - query: "believes(eve, believes(dan, val(j1, content, V)))"
+    expect: [{V: full}]
+  - query: "should_give(dan, O) @ 2"                           # reach at step 3
+    expect: []

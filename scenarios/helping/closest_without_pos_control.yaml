@@ -32,3 +32,9 @@ queries:
     expect: no
   - query: "should_give(dan, O)"
     expect: [{O: j1}]
+  - query: "val(j1, content, V)"
+    expect: [{V: empty}]
+  - query: "believes(eve, believes(dan, val(j1, content, V)))"
+    expect: [{V: empty}]
+  - query: "should_give(dan, O) @ 2"
+    expect: []

@@ -40,3 +40,9 @@ queries:
     expect: yes
   - query: "should_give(bob, O)"
     expect: [{O: mug_b}]
+  - query: "believes(eve, believes(bob, val(mug, content, V)))"
+    expect: [{V: tea}]
+  - query: "should_give(bob, O) @ 4"                           # reach at step 4 <= 4
+    expect: [{O: mug_b}]
+  - query: "should_give(bob, O) @ 3"
+    expect: []

@@ -29,3 +29,11 @@ queries:
     expect: no
   - query: "should_give(bob, O)"
     expect: []
+  - query: "val(mug, content, V)"
+    expect: [{V: empty}]
+  - query: "believes(bob, val(mug, content, V))"
+    expect: [{V: empty}]
+  - query: "believes(eve, believes(bob, val(mug, content, V)))"
+    expect: [{V: empty}]
+  - query: "should_give(bob, O) @ 3"
+    expect: []

@@ -46,3 +46,7 @@ queries:
     expect: yes
   - query: "believes(dan, val(m1, content, V))"
     expect: [{V: tea}]
+  - query: "val(m1, content, V)"
+    expect: [{V: empty}]
+  - query: "believes(eve, believes(dan, val(m1, content, V)))"
+    expect: [{V: tea}]

@@ -32,3 +32,9 @@ queries:
     expect: [{O: m2}]
   - query: "false_belief(dan, m1)"
     expect: no
+  - query: "val(m1, content, V)"
+    expect: [{V: empty}]
+  - query: "believes(dan, val(m1, content, V))"
+    expect: [{V: empty}]
+  - query: "believes(eve, believes(dan, val(m1, content, V)))"
+    expect: [{V: empty}]

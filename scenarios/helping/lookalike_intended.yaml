@@ -35,3 +35,9 @@ queries:
     expect: yes
   - query: "should_give(bob, O)"
     expect: [{O: m1}]
+  - query: "at(m3, P)"
+    expect: [{P: table}]
+  - query: "believes(alice, believes(bob, at(m1, P)))"
+    expect: [{P: table}]
+  - query: "should_give(bob, O) @ 2"
+    expect: []

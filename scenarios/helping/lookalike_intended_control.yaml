@@ -28,3 +28,9 @@ queries:
     expect: no
   - query: "should_give(bob, O)"
     expect: [{O: m3}]
+  - query: "at(m1, P)"
+    expect: [{P: shelf}]
+  - query: "believes(alice, believes(bob, at(m3, P)))"
+    expect: [{P: table}]
+  - query: "believes(bob, at(m3, P)) @ 0"
+    expect: [{P: shelf}]

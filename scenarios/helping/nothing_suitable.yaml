@@ -33,3 +33,9 @@ queries:
     expect: yes
   - query: "believes(h01, believes(h02, val(c0, content, V)))"
     expect: [{V: milk}]
+  - query: "val(c1, content, V)"
+    expect: [{V: empty}]
+  - query: "believes(h02, val(c1, content, V))"
+    expect: [{V: milk}]
+  - query: "false_belief(h02, c1) @ 1"
+    expect: no

@@ -25,3 +25,11 @@ queries:
     expect: [{O: c1}]
   - query: "false_belief(h02, c1)"
     expect: no
+  - query: "val(c0, content, V)"
+    expect: [{V: empty}]
+  - query: "believes(h02, val(c1, content, V))"
+    expect: [{V: empty}]
+  - query: "believes(h01, believes(h02, val(c1, content, V)))"
+    expect: [{V: empty}]
+  - query: "should_give(h02, O) @ 3"
+    expect: []

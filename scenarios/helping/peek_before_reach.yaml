@@ -34,3 +34,9 @@ queries:
     expect: yes
   - query: "should_give(h02, O)"
     expect: [{O: c00}]
+  - query: "val(c01, content, V)"
+    expect: [{V: empty}]
+  - query: "believes(h00, believes(h02, val(c01, content, V)))"
+    expect: [{V: milk}]
+  - query: "should_give(h02, O) @ 5"                           # reach at step 5 <= 5
+    expect: [{O: c00}]

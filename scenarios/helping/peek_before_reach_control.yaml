@@ -38,3 +38,5 @@ queries:
     expect: [{O: c01}]
   - query: "believes(h00, believes(h02, val(c01, content, V)))"
     expect: [{V: milk}]
+  - query: "val(c01, content, V)"
+    expect: [{V: empty}]

@@ -55,3 +55,5 @@ queries:
     expect: []
   - query: "should_give(alice, O)"
     expect: []
+  - query: "believes(alice, believes(bob, at(m1, P)))"
+    expect: [{P: table}]

@@ -34,3 +34,9 @@ queries:
     expect: no
   - query: "should_give(bob, O)"
     expect: [{O: m2}]
+  - query: "at(m2, P)"
+    expect: [{P: table}]
+  - query: "believes(alice, believes(bob, at(m2, P)))"
+    expect: [{P: table}]
+  - query: "believes(bob, at(m2, P)) @ 0"
+    expect: [{P: shelf}]

@@ -40,3 +40,9 @@ queries:
     expect: no
   - query: "should_give(cat, O)"
     expect: [{O: b3}]
+  - query: "val(b1, content, V)"
+    expect: [{V: empty}]
+  - query: "believes(eve, believes(cat, val(b1, content, V)))"
+    expect: [{V: milk}]
+  - query: "believes(cat, val(b2, temp, V)) @ 0"
+    expect: [{V: cold}]

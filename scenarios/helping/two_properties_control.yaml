@@ -30,3 +30,9 @@ queries:
     expect: no
   - query: "should_give(cat, O)"
     expect: [{O: b1}]
+  - query: "val(b2, temp, V)"
+    expect: [{V: warm}]
+  - query: "believes(eve, believes(cat, val(b1, content, V)))"
+    expect: [{V: empty}]
+  - query: "believes(cat, val(b1, content, V)) @ 1"
+    expect: [{V: milk}]

@@ -44,3 +44,7 @@ queries:
     expect: [{P: box}]
   - query: "false_belief(carol, ball)"
     expect: yes
+  - query: "at(ball, P)"
+    expect: [{P: basket}]
+  - query: "believes(bob, at(ball, P)) @ 6"
+    expect: [{P: box}]

@@ -36,3 +36,5 @@ queries:
     expect: [{P: box}]
   - query: "false_belief(carol, ball)"
     expect: no
+  - query: "at(ball, P)"
+    expect: [{P: basket}]

@@ -40,3 +40,5 @@ queries:
     expect: no
   - query: "false_belief(carol, ball)"
     expect: no
+  - query: "at(ball, P)"
+    expect: [{P: cupboard}]

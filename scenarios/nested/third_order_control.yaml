@@ -38,3 +38,5 @@ queries:
     expect: no
   - query: "believes(anne, believes(bob, in(carol, R)))"
     expect: []
+  - query: "at(ball, P)"
+    expect: [{P: drawer}]

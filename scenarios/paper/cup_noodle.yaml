@@ -58,3 +58,5 @@ queries:
     expect: [{P: counter}]
   - query: "false_belief(h01, c00)"
     expect: no
+  - query: "believes(h01, believes(h00, at(c00, P)))"          # never together
+    expect: []

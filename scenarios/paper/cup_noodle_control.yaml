@@ -44,3 +44,5 @@ queries:
     expect: [{P: microwave}]
   - query: "believes(h00, at(O, microwave))"
     expect: [{O: c01}]
+  - query: "believes(h01, believes(h00, at(c00, P)))"          # never together
+    expect: []

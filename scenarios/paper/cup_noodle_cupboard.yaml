@@ -34,3 +34,7 @@ queries:
     expect: yes
   - query: "believes(h00, at(c01, P))"
     expect: []
+  - query: "believes(h01, believes(h00, at(c00, P)))"          # never together
+    expect: []
+  - query: "believes(h00, at(c00, P)) @ 7"
+    expect: [{P: microwave}]

@@ -38,3 +38,5 @@ queries:
     expect: yes
   - query: "believes(h00, at(c01, P))"
     expect: [{P: microwave}]
+  - query: "believes(h01, believes(h00, at(c00, P)))"          # never together
+    expect: []

@@ -40,3 +40,5 @@ queries:
     expect: [{O: c01}]
   - query: "should_give(h02, O) @ 2"
     expect: []
+  - query: "val(c01, content, V)"
+    expect: [{V: empty}]

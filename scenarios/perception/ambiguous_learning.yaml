@@ -50,3 +50,5 @@ queries:
     expect: [{P: cupboard}]
   - query: "believes(anne, held(O, anne)) @ 3"
     expect: [{O: c2}, {O: c3}]
+  - query: "believes(anne, believes(sally, at(O, table)))"     # [anne,sally] had no prior belief: both learned
+    expect: [{O: c2}, {O: c3}]

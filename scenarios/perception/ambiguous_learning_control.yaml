@@ -36,3 +36,9 @@ queries:
     expect: no
   - query: "believes(sally, in(anne, R))"
     expect: []
+  - query: "at(O, table)"
+    expect: [{O: c1}, {O: c2}]
+  - query: "believes(anne, believes(sally, at(c1, P)))"        # never together
+    expect: []
+  - query: "believes(sally, at(O, table)) @ 6"
+    expect: [{O: c1}]

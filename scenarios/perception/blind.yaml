@@ -33,3 +33,9 @@ queries:
     expect: [{P: basket}]
   - query: "believes(sally, believes(anne, at(marble, P)))"
     expect: [{P: basket}]
+  - query: "at(marble, P)"
+    expect: [{P: box}]
+  - query: "believes(sally, at(marble, P)) @ 1"
+    expect: [{P: basket}]
+  - query: "believes(anne, held(marble, A)) @ 2"
+    expect: [{A: anne}]

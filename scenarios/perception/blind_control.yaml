@@ -23,3 +23,7 @@ queries:
     expect: no
   - query: "believes(anne, believes(sally, at(marble, P)))"
     expect: [{P: box}]
+  - query: "at(marble, P)"
+    expect: [{P: box}]
+  - query: "believes(sally, held(marble, A)) @ 2"
+    expect: [{A: anne}]

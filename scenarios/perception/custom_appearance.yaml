@@ -35,3 +35,7 @@ queries:
     expect: yes
   - query: "false_belief(bob, cup_b)"
     expect: yes
+  - query: "believes(alice, believes(bob, at(cup_a, P)))"
+    expect: [{P: left_tray}]
+  - query: "believes(bob, at(cup_a, P)) @ 1"
+    expect: [{P: left_tray}]

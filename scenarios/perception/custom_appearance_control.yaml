@@ -29,3 +29,9 @@ queries:
     expect: [{P: left_tray}]
   - query: "false_belief(bob, cup_a)"
     expect: no
+  - query: "at(cup_a, P)"
+    expect: [{P: right_tray}]
+  - query: "believes(alice, believes(bob, at(cup_a, P)))"
+    expect: [{P: right_tray}]
+  - query: "believes(bob, at(cup_a, P)) @ 2"
+    expect: [{P: left_tray}]

@@ -42,3 +42,7 @@ queries:
     expect: [{P: table}]
   - query: "false_belief(sally, marble)"
     expect: no
+  - query: "at(marble, P)"
+    expect: [{P: table}]
+  - query: "at(marble, P) @ 1"                                 # held by anne
+    expect: []

@@ -34,3 +34,7 @@ queries:
     expect: [{P: table}]
   - query: "false_belief(sally, marble)"
     expect: no
+  - query: "at(marble, P) @ 0"
+    expect: [{P: drawer}]
+  - query: "believes(anne, believes(sally, at(marble, P)))"
+    expect: [{P: table}]

@@ -29,3 +29,9 @@ queries:
     expect: yes
   - query: "believes(anne, believes(sally, at(marble, P)))"
     expect: [{P: left_box}]
+  - query: "at(marble, P)"
+    expect: [{P: right_box}]
+  - query: "believes(sally, at(marble, P)) @ 4"
+    expect: [{P: left_box}]
+  - query: "false_belief(sally, marble) @ 1"
+    expect: no

@@ -36,3 +36,5 @@ queries:
     expect: [{P: right_tray}]
   - query: "believes(sally, believes(anne, at(marble, P)))"   # [sally,anne] looks around too
     expect: [{P: right_tray}]
+  - query: "at(marble, P)"
+    expect: [{P: right_tray}]

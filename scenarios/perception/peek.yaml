@@ -34,3 +34,9 @@ queries:
     expect: yes
   - query: "believes(anne, at(marble, P))"
     expect: [{P: basket}]
+  - query: "believes(anne, believes(sally, at(marble, P)))"
+    expect: [{P: box}]
+  - query: "believes(sally, at(marble, P)) @ 5"
+    expect: [{P: box}]
+  - query: "at(marble, P) @ 2"
+    expect: [{P: box}]

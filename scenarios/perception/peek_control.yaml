@@ -37,3 +37,5 @@ queries:
     expect: [{P: box}]
   - query: "believes(anne, believes(sally, at(marble, P)))"   # peek is private
     expect: [{P: box}]
+  - query: "at(marble, P)"
+    expect: [{P: basket}]

@@ -38,3 +38,7 @@ queries:
     expect: yes
   - query: "believes(eve, believes(bob, at(mug, P)))"
     expect: [{P: counter}]
+  - query: "believes(bob, held(mug, A)) @ 5"
+    expect: [{A: bob}]
+  - query: "believes(bob, val(mug_b, content, V)) @ 5"
+    expect: [{V: tea}]

@@ -34,3 +34,5 @@ queries:
     expect: [{V: tea}]
   - query: "believes(bob, at(mug, P))"
     expect: [{P: counter}]
+  - query: "val(mug, content, V)"
+    expect: [{V: empty}]

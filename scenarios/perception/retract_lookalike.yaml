@@ -43,3 +43,5 @@ queries:
     expect: []
   - query: "false_belief(sally, c3)"
     expect: no
+  - query: "believes(anne, believes(sally, at(O, table)))"
+    expect: [{O: c1}, {O: c2}]

@@ -37,3 +37,7 @@ queries:
     expect: no
   - query: "believes(sally, held(c3, A))"
     expect: [{A: anne}]
+  - query: "at(O, table)"
+    expect: [{O: c2}]
+  - query: "believes(anne, believes(sally, at(O, table)))"
+    expect: [{O: c2}]

@@ -36,3 +36,5 @@ queries:
     expect: yes
   - query: "believes(anne, believes(sally, at(marble, P)))"
     expect: [{P: basket}]
+  - query: "at(marble, P)"
+    expect: [{P: basket}]

@@ -33,3 +33,7 @@ queries:
     expect: yes
   - query: "believes(sally, at(O, tray))"
     expect: []
+  - query: "believes(anne, believes(sally, at(marble, P)))"
+    expect: [{P: box}]
+  - query: "believes(sally, at(marble, P)) @ 4"
+    expect: [{P: box}]

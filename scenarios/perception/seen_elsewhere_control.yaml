@@ -32,3 +32,5 @@ queries:
     expect: no
   - query: "false_belief(sally, marble) @ 4"
     expect: yes
+  - query: "believes(anne, believes(sally, at(marble, P)))"
+    expect: []

@@ -35,3 +35,5 @@ queries:
     expect: no
   - query: "believes(alice, believes(bob, at(cup_a, P)))"
     expect: [{P: right_tray}]
+  - query: "at(cup_a, P)"
+    expect: [{P: right_tray}]

@@ -39,3 +39,5 @@ queries:
     expect: no
   - query: "believes(alice, believes(bob, at(cup_a, P)))"
     expect: [{P: left_tray}]
+  - query: "at(cup_a, P) @ 1"
+    expect: [{P: left_tray}]

@@ -37,3 +37,7 @@ queries:
     expect: no
   - query: "believes(bob, at(cup_a, P)) @ 2"
     expect: [{P: left_tray}]
+  - query: "at(cup_a, P)"
+    expect: [{P: right_tray}]
+  - query: "believes(alice, believes(bob, at(cup_a, P)))"
+    expect: [{P: right_tray}]

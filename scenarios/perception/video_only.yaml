@@ -31,3 +31,7 @@ queries:
     expect: yes
   - query: "believes(anne, believes(sally, at(marble, P)))"
     expect: [{P: basket}]
+  - query: "at(marble, P)"
+    expect: [{P: box}]
+  - query: "believes(sally, at(marble, P)) @ 1"
+    expect: [{P: basket}]

@@ -24,3 +24,7 @@ queries:
     expect: no
   - query: "believes(sally, believes(anne, at(marble, P)))"
     expect: [{P: box}]
+  - query: "at(marble, P)"
+    expect: [{P: box}]
+  - query: "believes(sally, held(marble, A)) @ 2"
+    expect: [{A: anne}]

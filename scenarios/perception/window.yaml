@@ -41,3 +41,5 @@ queries:
     expect: no
   - query: "believes(anne, believes(sally, held(marble, A))) @ 4"
     expect: [{A: anne}]
+  - query: "at(marble, P)"
+    expect: [{P: box}]

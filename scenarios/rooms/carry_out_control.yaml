@@ -36,3 +36,5 @@ queries:
     expect: [{P: drawer}]
   - query: "believes(sally, in(anne, R))"
     expect: [{R: room2}]
+  - query: "at(marble, P)"
+    expect: [{P: drawer}]

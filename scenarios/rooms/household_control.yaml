@@ -55,3 +55,7 @@ queries:
     expect: []
   - query: "should_give(ann, O)"
     expect: [{O: mug2}]
+  - query: "at(keys, P)"
+    expect: [{P: k_cupboard}]
+  - query: "believes(ann, in(ben, R)) @ 8"
+    expect: [{R: kitchen}]

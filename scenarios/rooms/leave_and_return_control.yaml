@@ -37,3 +37,5 @@ queries:
     expect: yes
   - query: "false_belief(sally, marble) @ 7"     # held by Anne at t=7
     expect: yes
+  - query: "believes(anne, believes(sally, at(marble, P)))"
+    expect: [{P: box}]

@@ -42,3 +42,5 @@ queries:
     expect: no
   - query: "believes(bob, in(anne, R))"
     expect: []
+  - query: "believes(sally, believes(anne, at(key, P)))"
+    expect: [{P: hook}]

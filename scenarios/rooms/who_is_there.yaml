@@ -43,3 +43,5 @@ queries:
     expect: no
   - query: "believes(anne, out(sally)) @ 2"
     expect: yes
+  - query: "believes(anne, believes(sally, at(marble, P)))"    # the peek is private
+    expect: []

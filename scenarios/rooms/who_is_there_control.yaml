@@ -31,3 +31,7 @@ queries:
     expect: []
   - query: "believes(sally, out(anne))"
     expect: no
+  - query: "held(marble, A)"
+    expect: [{A: anne}]
+  - query: "believes(anne, believes(sally, at(marble, P)))"    # anne gone before sally's return
+    expect: [{P: table}]
