@@ -17,7 +17,13 @@ from collections.abc import Iterable, Sequence
 
 import click
 
-from queries.stories.answer import StoryAnswer, answer_story, benchmark_rules, load_rules
+from queries.stories.answer import (
+    StoryAnswer,
+    answer_parallel,
+    answer_story,
+    benchmark_rules,
+    load_rules,
+)
 from queries.stories.model import Story
 from queries.stories.scoring import accuracy_by, format_breakdown, is_correct
 
@@ -27,21 +33,25 @@ _FILE = click.Path(exists=True, dir_okay=False)
 
 
 def _solve(stories: Sequence[Story], paths: Sequence[str], hide_progress: bool,
-           explain: str | int | None) -> list[StoryAnswer]:
+           explain: str | int | None, jobs: int) -> list[StoryAnswer]:
     """Answer every story (one solve each), with a progress bar on a TTY.
 
-    Only the story holding question ``explain`` is solved with explanations.
+    Only the story holding question ``explain`` is solved with explanations (in this
+    process); with ``jobs`` > 1 the others are solved by that many worker processes.
     """
     rules = load_rules(paths)
-    if explain is not None and not any(q.key == explain for s in stories for q in s.questions):
+    marked = [any(q.key == explain for q in s.questions) for s in stories]
+    if explain is not None and not any(marked):
         raise click.BadParameter(f"no question {explain!r} in the file", param_hint="--explain")
-    answers: list[StoryAnswer] = []
     show = not hide_progress and sys.stderr.isatty()
-    with click.progressbar(stories, label="stories", file=sys.stderr,
-                           hidden=not show) as bar:
-        for story in bar:
-            wanted = any(q.key == explain for q in story.questions)
-            answers.extend(answer_story(story, rules, explain=wanted))
+    plain = [s for s, m in zip(stories, marked, strict=True) if not m]
+    solved = iter(answer_parallel(plain, paths, jobs) if jobs > 1
+                  else (answer_story(s, rules) for s in plain))
+    answers: list[StoryAnswer] = []
+    with click.progressbar(list(zip(stories, marked, strict=True)), label="stories",
+                           file=sys.stderr, hidden=not show) as bar:
+        for story, wanted in bar:
+            answers.extend(answer_story(story, rules, explain=True) if wanted else next(solved))
     return answers
 
 
@@ -97,8 +107,10 @@ def _rules(benchmark: str, strict: bool, extra: Sequence[str]) -> list[str]:
 @click.option("--explain", "explain", type=int, help="Explain question N (0-based) on stderr.")
 @click.option("--output-file", type=click.Path(dir_okay=False), help="Write JSON Lines here.")
 @click.option("--hide-progress", is_flag=True, help="No progress bar.")
+@click.option("--jobs", type=click.IntRange(min=1), default=1, show_default=True,
+              help="Worker processes solving stories (output order unchanged).")
 def tomi(file: str, trace: str | None, extra: tuple[str, ...], strict: bool, skip_unknown: bool,
-         explain: int | None, output_file: str | None, hide_progress: bool) -> None:
+         explain: int | None, output_file: str | None, hide_progress: bool, jobs: int) -> None:
     """Answer ToMi questions: one JSON line per question block, in file order.
 
     \b
@@ -109,7 +121,7 @@ def tomi(file: str, trace: str | None, extra: tuple[str, ...], strict: bool, ski
 
     start = time.perf_counter()
     stories = read_tomi(file, skip_unknown=skip_unknown, trace=trace)
-    answers = _solve(stories, _rules("tomi", strict, extra), hide_progress, explain)
+    answers = _solve(stories, _rules("tomi", strict, extra), hide_progress, explain, jobs)
     _write((json.dumps({"story": a.question.key, "question": a.question.text,
                         "answer": a.answer}, sort_keys=True) for a in answers), output_file)
     _report(answers, ["qtype", "story_type"] if trace else ["qtype"],
@@ -126,8 +138,10 @@ def tomi(file: str, trace: str | None, extra: tuple[str, ...], strict: bool, ski
 @click.option("--explain", "explain", help="Explain the question with this id on stderr.")
 @click.option("--output-file", type=click.Path(dir_okay=False), help="Write JSON Lines here.")
 @click.option("--hide-progress", is_flag=True, help="No progress bar.")
+@click.option("--jobs", type=click.IntRange(min=1), default=1, show_default=True,
+              help="Worker processes solving stories (output order unchanged).")
 def hitom(file: str, extra: tuple[str, ...], strict: bool, skip_unknown: bool,
-          explain: str | None, output_file: str | None, hide_progress: bool) -> None:
+          explain: str | None, output_file: str | None, hide_progress: bool, jobs: int) -> None:
     """Answer Hi-ToM questions: one JSON line per record, in file order.
 
     \b
@@ -138,7 +152,7 @@ def hitom(file: str, extra: tuple[str, ...], strict: bool, skip_unknown: bool,
 
     start = time.perf_counter()
     stories = read_hitom(file, skip_unknown=skip_unknown)
-    answers = _solve(stories, _rules("hitom", strict, extra), hide_progress, explain)
+    answers = _solve(stories, _rules("hitom", strict, extra), hide_progress, explain, jobs)
     _write((json.dumps({"id": a.question.key, "answer": a.answer}, sort_keys=True)
             for a in answers), output_file)
     _report(answers, ["order", "condition", "condition_order", "length"], time.perf_counter() - start)

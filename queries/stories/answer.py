@@ -8,8 +8,10 @@ questions in one ``ask_many`` call and takes the binding of ``P`` as each answer
 
 from __future__ import annotations
 
+import functools
 import logging
 from collections.abc import Iterable, Iterator, Sequence
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from typing import Any
 
@@ -18,7 +20,8 @@ from queries.engine import KB
 from queries.stories.model import Story, StoryQuestion
 from rules.loader import RuleFile, load_rule_file, scenario_rule_path
 
-__all__ = ["StoryAnswer", "answer_stories", "answer_story", "benchmark_rules", "load_rules"]
+__all__ = ["StoryAnswer", "answer_parallel", "answer_stories", "answer_story", "benchmark_rules",
+           "load_rules"]
 
 log = logging.getLogger(__name__)
 
@@ -75,3 +78,25 @@ def answer_stories(stories: Iterable[Story], rules: Sequence[RuleFile] = ()
     """Answers to every question of every story, in input order."""
     for story in stories:
         yield from answer_story(story, rules)
+
+
+@functools.cache
+def _rules_once(paths: tuple[str, ...]) -> tuple[RuleFile, ...]:
+    """The rule files, parsed once per (worker) process."""
+    return load_rules(paths)
+
+
+def _answer_in_worker(story: Story, paths: tuple[str, ...]) -> list[StoryAnswer]:
+    return answer_story(story, _rules_once(paths))
+
+
+def answer_parallel(stories: Sequence[Story], paths: Sequence[str], jobs: int
+                    ) -> Iterator[list[StoryAnswer]]:
+    """Each story's answers, in input order, solved by ``jobs`` worker processes.
+
+    Each worker parses the rule files ``paths`` once; answers come without explanations.
+    """
+    chunk = max(1, len(stories) // (jobs * 8))
+    work = functools.partial(_answer_in_worker, paths=tuple(paths))
+    with ProcessPoolExecutor(max_workers=jobs) as pool:
+        yield from pool.map(work, stories, chunksize=chunk)

@@ -46,3 +46,11 @@ def test_hitom_golden_equals_gold_but_the_listed_questions() -> None:
     gold = {r["id"]: r["answer"] for r in _read(FIXTURES / "hitom_sample.jsonl")}
     ours = {r["id"]: r["answer"] for r in _read(FIXTURES / "hitom_sample.golden.jsonl")}
     assert {key for key in gold if ours[key] != gold[key]} == MISLABELLED
+
+
+def test_worker_processes_keep_the_output(script_runner) -> None:
+    result = script_runner.run(["beliefkb", "tomi", str(FIXTURES / "tomi_sample.txt"),
+                                "--jobs", "2", "--explain", "5"])
+    assert result.returncode == 0, result.stderr
+    assert result.stdout == (FIXTURES / "tomi_sample.golden.jsonl").read_text()
+    assert "question 5: Where does Ella think that Avery searches for the spinach?" in result.stderr
