@@ -5,7 +5,8 @@ generates its own benchmark input, clearly not the simulator: ``n_views`` camera
 ring around a square room look at its centre; ``n_objects`` cups stand on a table plane
 (z = 0.75 m) on a jittered grid 0.4 m apart, four colours; ``n_agents`` people walk
 circles around the room centre. Each view detects every cup and person whose foot point
-falls inside its 640x480 image, misses 5 % at random, with 1 px box jitter and colour
+falls inside its 640x480 image, misses 5 % at random, with box jitter of 3 % of the box
+height (detector noise grows with box size) and colour
 probabilities 0.85 for the true colour. The proposals of each frame are stacked over
 views (:func:`kb.fusion.batch.stack_views`) before timing; only
 :meth:`kb.fusion.joint.JointFusion.step_batch` is timed, after one warm-up frame (which
@@ -130,7 +131,8 @@ def _view(k: int, t: int, cam: RingCamera, cups, colour, agents, rng) -> ViewPro
     abox, ain = _boxes(cam, agents, PERSON_H, PERSON_W)
     oin &= rng.random(len(oin)) > 0.05
     ain &= rng.random(len(ain)) > 0.05
-    obox, abox = obox[oin] + rng.normal(0, 1.0, (int(oin.sum()), 4)), abox[ain]
+    obox = obox[oin] + rng.normal(0, 1.0, (int(oin.sum()), 4)) * 0.03 * obox[oin, 3:4]
+    abox = abox[ain] + rng.normal(0, 1.0, (int(ain.sum()), 4)) * 0.03 * abox[ain, 3:4]
     prob = np.full((len(obox), N_COLOURS), 0.05)
     prob[np.arange(len(obox)), colour[oin]] = 0.85
     return ViewProposals(
@@ -151,10 +153,10 @@ def run_fusion_bench(
         0, *batches[0]
     )  # warm-up
     fusion = JointFusion(cams, FusionConfig(object_z=TABLE_Z), n_attr=1)
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), time.process_time()
     for t, (objects, agents) in enumerate(batches):
         fusion.step_batch(t, objects, agents)
-    elapsed = time.perf_counter() - start
+    elapsed, cpu = time.perf_counter() - start, time.process_time() - cpu_start
     peak_kb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
     pos = fusion.objects.pos
     error = np.linalg.norm(cups[:, None, :] - pos[None], axis=2).min(axis=1) if len(pos) else np.inf
@@ -162,6 +164,7 @@ def run_fusion_bench(
         "views": n_views, "objects": n_objects, "agents": n_agents, "frames": n_frames,
         "seed": seed, "proposals": n_props, "seconds": elapsed,
         "view_frames_per_s": n_views * n_frames / elapsed,
+        "cpu_seconds": cpu, "view_frames_per_cpu_s": n_views * n_frames / cpu,
         "peak_rss_mb": peak_kb / 1024.0,
         "joint_objects": len(fusion.objects), "joint_agents": len(fusion.agents),
         "final_position_error_m_max": float(np.max(error)),

@@ -256,15 +256,41 @@ def resolve_views(
 
 
 def _per_view(cost, view, missed_cost, new_cost, frame, views) -> tuple[np.ndarray, np.ndarray]:
-    """Solve the listed views one by one with :func:`resolve_identities`."""
+    """Solve the listed views one by one, each split into independent components."""
     pairs = [np.zeros((0, 2), dtype=np.int64)]
     for v in views.tolist():
         cols = np.flatnonzero(view == v)
-        result = resolve_identities(
-            cost[:, cols], missed_cost[:, v], new_cost[cols], view=v, frame=frame
-        )
-        pairs.append(np.column_stack([result.pairs[:, 0], cols[result.pairs[:, 1]]]))
+        local = _components(cost[:, cols], missed_cost[:, v], new_cost[cols], v, frame)
+        pairs.append(np.column_stack([local[:, 0], cols[local[:, 1]]]))
     out = np.concatenate(pairs).astype(np.int64)
     matched = np.zeros(cost.shape[1], dtype=bool)
     matched[out[:, 1]] = True
     return out, np.flatnonzero(~matched & np.isin(view, views))
+
+
+def _components(
+    cost: np.ndarray, missed: np.ndarray, new: np.ndarray, view: int, frame: int
+) -> np.ndarray:
+    """(K, 2) optimal pairs of one view, solving each connected component on its own.
+
+    A pair that costs at least ``missed + new`` can be replaced by "missed" plus "new"
+    at no loss, so only cheaper pairs link entities and proposals; the components of
+    that bipartite graph are independent problems. With an unmissable entity
+    (``missed = inf``) the whole view is solved at once, so infeasibility is reported.
+    """
+    if not np.isfinite(missed).all():
+        return resolve_identities(cost, missed, new, view=view, frame=frame).pairs
+    n, m = cost.shape
+    compete = np.isfinite(cost) & (cost - missed[:, None] < new[None, :])
+    rows, cols = np.nonzero(compete)
+    if len(rows) == 0:
+        return np.zeros((0, 2), dtype=np.int64)
+    graph = sp.sparse.coo_matrix((np.ones(len(rows)), (rows, n + cols)), shape=(n + m, n + m))
+    _, label = sp.sparse.csgraph.connected_components(graph, directed=False)
+    out = [np.zeros((0, 2), dtype=np.int64)]
+    for comp in np.unique(label[rows]).tolist():
+        r, c = np.flatnonzero(label[:n] == comp), np.flatnonzero(label[n:] == comp)
+        sub = np.where(compete[np.ix_(r, c)], cost[np.ix_(r, c)], np.inf)
+        res = resolve_identities(sub, missed[r], new[c], view=view, frame=frame)
+        out.append(np.column_stack([r[res.pairs[:, 0]], c[res.pairs[:, 1]]]))
+    return np.concatenate(out)

@@ -32,6 +32,8 @@ class ViewBatch:
         (M,) int64 view index of each proposal (non-decreasing).
     uv : numpy.ndarray
         (M, 2) float64 ground point (bottom centre of the box), pixels.
+    height : numpy.ndarray
+        (M,) float64 box height, pixels.
     score : numpy.ndarray
         (M,) float64 detection score.
     feature : numpy.ndarray
@@ -44,6 +46,7 @@ class ViewBatch:
 
     view: np.ndarray
     uv: np.ndarray
+    height: np.ndarray
     score: np.ndarray
     feature: np.ndarray
     attr_prob: tuple[np.ndarray, ...]
@@ -65,11 +68,13 @@ def stack_views(views: Sequence[ViewProposals], kind: int) -> ViewBatch:
     views = sorted(views, key=lambda v: v.view)
     boxes = [v.agent_box if kind else v.obj_box for v in views]
     counts = [len(b) for b in boxes]
+    stacked = np.concatenate(boxes).reshape(-1, 4) if views else np.zeros((0, 4))
     feats = [v.agent_feature if kind else v.obj_feature for v in views]
     n_keys = 0 if kind or not views else len(views[0].obj_attr_prob)
     return ViewBatch(
         view=np.repeat([v.view for v in views], counts).astype(np.int64),
-        uv=ground_points(np.concatenate(boxes).reshape(-1, 4)) if views else np.zeros((0, 2)),
+        uv=ground_points(stacked),
+        height=stacked[:, 3].copy(),
         score=np.concatenate(
             [v.agent_score if kind else v.obj_score for v in views] or [np.zeros(0)]
         ),
@@ -110,6 +115,16 @@ class CameraRig:
             s = (z - c[:, 2]) / d[:, 2]
         s[~(s > 0)] = np.nan
         return c + s[:, None] * d
+
+    def metres_per_pixel(
+        self, uv: np.ndarray, view: np.ndarray, z: float, world: np.ndarray
+    ) -> np.ndarray:
+        """(M,) metres moved on plane ``z`` by one pixel down from ``uv`` (``world`` = its back-projection).
+
+        The vertical image direction is the one that back-projection stretches most on a
+        horizontal plane, so this bounds how far one pixel of box noise moves the point.
+        """
+        return np.linalg.norm(self.backproject(uv + np.array([0.0, 1.0]), view, z) - world, axis=1)
 
     def visible(self, points: np.ndarray) -> np.ndarray:
         """(V, N) bool: world points (N, 3) in front of each camera and inside its image."""

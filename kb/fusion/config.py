@@ -54,9 +54,14 @@ class FusionConfig:
     missed_cost : float
         Energy of an entity having no proposal in a view where it should be visible.
     gate : float
-        Object pairs farther apart than this (E_S, metres) are forbidden (``inf``).
+        Object pairs farther apart than this (E_S, metres) are forbidden (``inf``);
+        for a held object the limit is ``gate + reach`` around its holder.
     agent_gate : float
         The same for agents, metres.
+    gate_box : float
+        The gates widen to this fraction of the box height, in pixels, back-projected,
+        where that is larger (box noise grows with box size, and far from the camera
+        one pixel spans more of the plane).
     object_z : float
         Height (metres) of the plane on which new or put-down objects are back-projected.
     hand_z : float
@@ -74,8 +79,9 @@ class FusionConfig:
     tau: float = 0.25
     new_entity_cost: float = 6.0
     missed_cost: float = 1.0
-    gate: float = 1.0
+    gate: float = 0.3
     agent_gate: float = 1.5
+    gate_box: float = 0.25
     object_z: float = 0.75
     hand_z: float = 1.0
     reach: float = 0.8

@@ -69,7 +69,12 @@ def _finite(e: np.ndarray) -> np.ndarray:
 
 
 def agent_cost(x: CostInputs, cfg: FusionConfig):
-    """Agents: E_{L_h} + E_A + E_S + E_D. Returns (cost (N, M), world (M, 3), new price (M,))."""
+    """Agents: E_{L_h} + E_A + E_S + E_D.
+
+    Returns (cost (N, M), world (M, 3), new price (M,), tolerance (M,) metres): a pair
+    farther apart than the tolerance, the larger of ``agent_gate`` and ``gate_box`` box
+    heights of back-projection at that proposal, is forbidden.
+    """
     b = x.batch
     world = x.rig.backproject(b.uv, b.view, 0.0)
     n, m = len(x.pos), len(b)
@@ -82,12 +87,18 @@ def agent_cost(x: CostInputs, cfg: FusionConfig):
         detection=e_d,
     )
     cost = total_energy(terms, cfg.weights, (n, m))
-    cost[spatial > cfg.agent_gate] = np.inf
-    return cost, world, cfg.new_entity_cost + cfg.weights.detection * e_d
+    slack = cfg.gate_box * b.height * x.rig.metres_per_pixel(b.uv, b.view, 0.0, world)
+    tolerance = np.maximum(cfg.agent_gate, _finite(slack))
+    cost[spatial > tolerance[None, :]] = np.inf
+    return cost, world, cfg.new_entity_cost + cfg.weights.detection * e_d, tolerance
 
 
 def object_cost(x: CostInputs, cfg: FusionConfig):
-    """Objects: E_{L_o} + E_ST + E_A + E_S + E_Attr + E_D + E_C. Returns as :func:`agent_cost`."""
+    """Objects: E_{L_o} + E_ST + E_A + E_S + E_Attr + E_D + E_C. Returns as :func:`agent_cost`.
+
+    The tolerance is the larger of ``gate`` and ``gate_box`` box heights, back-projected;
+    a held object may be put down up to ``reach`` farther from its holder.
+    """
     b = x.batch
     n, m = len(x.pos), len(b)
     held = x.holder > 0
@@ -113,6 +124,10 @@ def object_cost(x: CostInputs, cfg: FusionConfig):
         classification=np.sum(e_c, axis=0) if e_c else None,
     )
     cost = total_energy(terms, cfg.weights, (n, m))
-    gate = np.where(held, cfg.gate + cfg.reach, cfg.gate)
-    cost[spatial > gate[:, None]] = np.inf
-    return cost, world, cfg.new_entity_cost + cfg.weights.detection * e_d
+    slack = _finite(
+        cfg.gate_box * b.height * x.rig.metres_per_pixel(b.uv, b.view, cfg.object_z, world)
+    )
+    tolerance = np.maximum(cfg.gate, slack)
+    gate = tolerance[None, :] + np.where(held, cfg.reach, 0.0)[:, None]
+    cost[spatial > gate] = np.inf
+    return cost, world, cfg.new_entity_cost + cfg.weights.detection * e_d, tolerance

@@ -127,12 +127,12 @@ class JointFusion:
         ents = self.agents if kind else self.objects
         inputs = CostInputs(self.rig, batch, ents.pos, ents.feat, ents.attr, ents.holder,
                             kappa_prev, self.agents.pos)  # fmt: skip
-        cost, world, new = (agent_cost if kind else object_cost)(inputs, self.cfg)
+        cost, world, new, tolerance = (agent_cost if kind else object_cost)(inputs, self.cfg)
         visible = self.rig.visible(ents.pos).T & (ents.holder == 0)[:, None]
         missed = np.where(visible, self.cfg.missed_cost, 0.0)
         pairs, unmatched = resolve_views(cost, batch.view, missed, new, frame=frame)
         unmatched = unmatched[np.isfinite(world[unmatched, 0])]
-        born = self._births(ents, batch, world, unmatched, kind)
+        born = self._births(ents, batch, world, unmatched, tolerance)
         ids = np.concatenate([pairs[:, 0], born])
         props = np.concatenate([pairs[:, 1], unmatched])
         rows = np.column_stack([batch.view[props], np.full(len(ids), frame), np.full(len(ids), kind),
@@ -141,7 +141,12 @@ class JointFusion:
         return self._update(ents, ids, world[props], batch.feature[props])
 
     def _births(
-        self, ents: _Entities, batch: ViewBatch, world: np.ndarray, cols: np.ndarray, kind: int
+        self,
+        ents: _Entities,
+        batch: ViewBatch,
+        world: np.ndarray,
+        cols: np.ndarray,
+        tolerance: np.ndarray,
     ):
         """Entity of each unmatched proposal: one born in an earlier view of this frame, or new."""
         out = np.zeros(len(cols), dtype=np.int64)
@@ -151,11 +156,13 @@ class JointFusion:
             c = cols[sel]
             earlier = np.arange(first, len(ents))
             dist = np.linalg.norm(ents.pos[earlier, None, :] - world[None, c, :], axis=2)
-            dist[dist > (self.cfg.agent_gate if kind else self.cfg.gate)] = np.inf
+            dist[dist > tolerance[None, c]] = np.inf
             result = resolve_identities(dist, 0.0, self.cfg.new_entity_cost, view=v)
             out[sel[result.pairs[:, 1]]] = earlier[result.pairs[:, 0]]
             fresh = result.unmatched_proposals
-            attr = np.zeros((len(fresh), 0), np.int64) if kind else batch.attr[c[fresh]]
+            attr = (
+                batch.attr[c[fresh]] if ents.attr.shape[1] else np.zeros((len(fresh), 0), np.int64)
+            )
             out[sel[fresh]] = ents.add(world[c[fresh]], batch.feature[c[fresh]], attr)
         return out
 
