@@ -82,16 +82,20 @@ def _report(answers: Sequence[StoryAnswer], keys: Sequence[str], seconds: float)
             click.echo(line, err=True)
 
 
-def _explain(answers: Sequence[StoryAnswer], key: str | int) -> None:
-    """Print the explanation of the question named ``key`` on stderr."""
+def _explain(stories: Sequence[Story], answers: Sequence[StoryAnswer], key: str | int) -> None:
+    """Print the explanation of the question named ``key``, then its story's events, on stderr."""
     a = next(a for a in answers if a.question.key == key)
+    story = next(s for s in stories if a.question in s.questions)
     click.echo(f"question {key}: {a.question.text}  ->  {a.answer}", err=True)
     click.echo(f"query: {a.question.query}", err=True)
     if a.explanation is None:
         click.echo("no belief: nothing the chain saw or heard places the object", err=True)
-        return
-    render = getattr(a.explanation, "render", None)
-    click.echo(render() if callable(render) else str(a.explanation), err=True)
+    else:
+        render = getattr(a.explanation, "render", None)
+        click.echo(render() if callable(render) else str(a.explanation), err=True)
+    click.echo("events (step, source line, event):", err=True)
+    for event in story.scenario.events:
+        click.echo(f"  {event.time:>3}  {event.where}  {event.term}", err=True)
 
 
 def _rules(benchmark: str, strict: bool, extra: Sequence[str]) -> list[str]:
@@ -127,7 +131,7 @@ def tomi(file: str, trace: str | None, extra: tuple[str, ...], strict: bool, ski
     _report(answers, ["qtype", "story_type"] if trace else ["qtype"],
             time.perf_counter() - start)
     if explain is not None:
-        _explain(answers, explain)
+        _explain(stories, answers, explain)
 
 
 @click.command("hitom")
@@ -157,7 +161,7 @@ def hitom(file: str, extra: tuple[str, ...], strict: bool, skip_unknown: bool,
             for a in answers), output_file)
     _report(answers, ["order", "condition", "condition_order", "length"], time.perf_counter() - start)
     if explain is not None:
-        _explain(answers, explain)
+        _explain(stories, answers, explain)
 
 
 COMMANDS: list[click.Command] = [tomi, hitom]
