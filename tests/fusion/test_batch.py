@@ -1,0 +1,75 @@
+"""Camera rig as arrays and stacked proposals agree with the per-view computations."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from kb.fusion.batch import CameraRig, stack_views
+from kb.fusion.views import ViewProposals
+
+from .scene import PinholeCamera
+
+CAMS = [
+    PinholeCamera.look_at((1.0, -2.5, 2.2), (1.0, 0.5, 0.5)),
+    PinholeCamera.look_at((-1.5, 0.5, 2.2), (1.0, 0.5, 0.5)),
+    PinholeCamera.look_at((4.0, 3.0, 3.0), (1.0, 0.5, 0.0)),
+]
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_backproject_matches_each_camera_and_round_trips(seed):
+    rng = np.random.default_rng(seed)
+    rig = CameraRig(CAMS)
+    view = np.sort(rng.integers(0, len(CAMS), 30))
+    uv = rng.uniform([0, 240], [640, 480], (30, 2))
+    world = rig.backproject(uv, view, 0.75)
+    for k, cam in enumerate(CAMS):
+        sel = view == k
+        assert np.allclose(world[sel], cam.backproject_to_plane(uv[sel], 0.75), equal_nan=True)
+        ok = sel & np.isfinite(world[:, 0])
+        back, _ = cam.project(world[ok])
+        assert np.abs(back - uv[ok]).max() < 1e-6
+    assert np.allclose(world[np.isfinite(world[:, 2]), 2], 0.75)
+
+
+def test_visible_agrees_with_projection():
+    rng = np.random.default_rng(7)
+    pts = np.column_stack([rng.uniform(-3, 5, 200), rng.uniform(-4, 4, 200), rng.uniform(0, 2, 200)])
+    vis = CameraRig(CAMS).visible(pts)
+    for k, cam in enumerate(CAMS):
+        uv, depth = cam.project(pts)
+        inside = (depth > 0) & (uv[:, 0] >= 0) & (uv[:, 0] < 640) & (uv[:, 1] >= 0) & (uv[:, 1] < 480)
+        assert (vis[k] == inside).all()
+    assert vis.any()
+    assert not vis.all()
+
+
+def test_metres_per_pixel_grows_with_distance():
+    rig = CameraRig(CAMS[:1])
+    uv = np.array([[320.0, 470.0], [320.0, 260.0]])  # near (bottom of image) and far
+    world = rig.backproject(uv, np.zeros(2, dtype=np.int64), 0.0)
+    mpp = rig.metres_per_pixel(uv, np.zeros(2, dtype=np.int64), 0.0, world)
+    assert 0 < mpp[0] < mpp[1]
+
+
+def _view(k, n_obj, n_agent):
+    return ViewProposals(
+        view=k, frame=0,
+        obj_box=np.full((n_obj, 4), float(k + 1)), obj_score=np.full(n_obj, 0.5),
+        obj_feature=np.zeros((n_obj, 0)), obj_attr_prob=(np.full((n_obj, 2), 0.5),),
+        agent_box=np.full((n_agent, 4), 10.0 * (k + 1)), agent_score=np.ones(n_agent),
+        agent_feature=np.zeros((n_agent, 0)),
+    )  # fmt: skip
+
+
+def test_stack_views_sorts_by_view_and_keeps_indices():
+    views = [_view(2, 1, 0), _view(0, 2, 1), _view(1, 0, 2)]
+    obj = stack_views(views, 0)
+    assert obj.view.tolist() == [0, 0, 2]
+    assert obj.index.tolist() == [0, 1, 0]
+    assert obj.height.tolist() == [1.0, 1.0, 3.0]
+    assert obj.attr_prob[0].shape == (3, 2)
+    agents = stack_views(views, 1)
+    assert agents.view.tolist() == [0, 1, 1]
+    assert agents.uv[0].tolist() == [10.0 + 5.0, 20.0]
