@@ -30,6 +30,7 @@ from queries.stories.scoring import accuracy_by, format_breakdown, is_correct
 log = logging.getLogger(__name__)
 
 _FILE = click.Path(exists=True, dir_okay=False)
+_INPUT = click.Path(exists=True, dir_okay=False, allow_dash=True)
 
 
 def _solve(stories: Sequence[Story], paths: Sequence[str], hide_progress: bool,
@@ -103,7 +104,7 @@ def _rules(benchmark: str, strict: bool, extra: Sequence[str]) -> list[str]:
 
 
 @click.command("tomi")
-@click.argument("file", type=_FILE)
+@click.argument("file", type=_INPUT)
 @click.option("--trace", type=_FILE, help="ToMi .trace file: accuracy by question and story type.")
 @click.option("--rules", "extra", multiple=True, type=_FILE, help="Extra rule file (repeatable).")
 @click.option("--strict", is_flag=True, help="Core rules only, without rules/scenarios/tomi.lp.")
@@ -115,16 +116,20 @@ def _rules(benchmark: str, strict: bool, extra: Sequence[str]) -> list[str]:
               help="Worker processes solving stories (output order unchanged).")
 def tomi(file: str, trace: str | None, extra: tuple[str, ...], strict: bool, skip_unknown: bool,
          explain: int | None, output_file: str | None, hide_progress: bool, jobs: int) -> None:
-    """Answer ToMi questions: one JSON line per question block, in file order.
+    """Answer ToMi questions: one JSON line per question block, in file order (FILE - is stdin).
 
     \b
     $ beliefkb tomi tests/stories/fixtures/tomi_sample.txt | head -1
     {"answer": "green_crate", "question": "Where was the spinach at the beginning?", "story": 0}
     """
-    from queries.stories.tomi import read_tomi
+    from queries.stories.tomi import parse_tomi, read_tomi, read_trace
 
     start = time.perf_counter()
-    stories = read_tomi(file, skip_unknown=skip_unknown, trace=trace)
+    if file == "-":
+        stories = parse_tomi(sys.stdin, "<stdin>", skip_unknown=skip_unknown,
+                             traces=read_trace(trace) if trace else None)
+    else:
+        stories = read_tomi(file, skip_unknown=skip_unknown, trace=trace)
     answers = _solve(stories, _rules("tomi", strict, extra), hide_progress, explain, jobs)
     _write((json.dumps({"story": a.question.key, "question": a.question.text,
                         "answer": a.answer}, sort_keys=True) for a in answers), output_file)
@@ -135,7 +140,7 @@ def tomi(file: str, trace: str | None, extra: tuple[str, ...], strict: bool, ski
 
 
 @click.command("hitom")
-@click.argument("file", type=_FILE)
+@click.argument("file", type=_INPUT)
 @click.option("--rules", "extra", multiple=True, type=_FILE, help="Extra rule file (repeatable).")
 @click.option("--strict", is_flag=True, help="Core rules only, without rules/scenarios/hitom.lp.")
 @click.option("--skip-unknown", is_flag=True, help="Warn about unknown sentences, skip them.")
@@ -146,16 +151,19 @@ def tomi(file: str, trace: str | None, extra: tuple[str, ...], strict: bool, ski
               help="Worker processes solving stories (output order unchanged).")
 def hitom(file: str, extra: tuple[str, ...], strict: bool, skip_unknown: bool,
           explain: str | None, output_file: str | None, hide_progress: bool, jobs: int) -> None:
-    """Answer Hi-ToM questions: one JSON line per record, in file order.
+    """Answer Hi-ToM questions: one JSON line per record, in file order (FILE - is stdin).
 
     \b
     $ beliefkb hitom tests/stories/fixtures/hitom_sample.jsonl | head -1
     {"answer": "green_bucket", "id": "notell-len1-s04-ord0"}
     """
-    from queries.stories.hitom import read_hitom
+    from queries.stories.hitom import parse_hitom, read_hitom
 
     start = time.perf_counter()
-    stories = read_hitom(file, skip_unknown=skip_unknown)
+    if file == "-":
+        stories = parse_hitom(sys.stdin, "<stdin>", skip_unknown=skip_unknown)
+    else:
+        stories = read_hitom(file, skip_unknown=skip_unknown)
     answers = _solve(stories, _rules("hitom", strict, extra), hide_progress, explain, jobs)
     _write((json.dumps({"id": a.question.key, "answer": a.answer}, sort_keys=True)
             for a in answers), output_file)

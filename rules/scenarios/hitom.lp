@@ -5,7 +5,8 @@
 % Reads:     place/1, happens/2 (enter/2, exit/2, tell/3, announce/2 events)
 % Constants: none
 % Paper:     extension: benchmark conventions, documented in docs/benchmarks.md
-% Tested by: tests/stories/test_benchmark_rules.py, tests/stories/test_golden.py
+% Tested by: tests/stories/test_benchmark_rules.py, tests/stories/test_hitom_differential.py,
+%            tests/stories/test_golden.py
 %
 % Loaded by `beliefkb hitom` unless --strict. The note's other assumptions are the core's
 % defaults: witnessing by co-presence until one exits (1), beliefs about others from shared

@@ -54,3 +54,10 @@ def test_worker_processes_keep_the_output(script_runner) -> None:
     assert result.returncode == 0, result.stderr
     assert result.stdout == (FIXTURES / "tomi_sample.golden.jsonl").read_text()
     assert "question 5: Where does Ella think that Avery searches for the spinach?" in result.stderr
+
+
+def test_dash_reads_stdin(script_runner) -> None:
+    with open(FIXTURES / "hitom_sample.jsonl", encoding="utf-8") as handle:
+        result = script_runner.run(["beliefkb", "hitom", "-"], stdin=handle)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout == (FIXTURES / "hitom_sample.golden.jsonl").read_text()
