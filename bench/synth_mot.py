@@ -51,6 +51,40 @@ def _visible(box: np.ndarray) -> np.ndarray:
     return (x2 - x1) > 0.5 * box[:, 2]
 
 
+def _detect_frame(b: np.ndarray, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+    """The synthetic detector on one frame's true boxes (K, 4) -> (boxes, scores)."""
+    occluded = np.zeros(len(b), dtype=bool)
+    if len(b) > 1:
+        iou = iou_matrix(b, b)
+        np.fill_diagonal(iou, 0.0)
+        bottom = b[:, 1] + b[:, 3]
+        nearer = bottom[None, :] > bottom[:, None]
+        occluded = ((iou > 0.3) & nearer).any(axis=1)
+    miss = rng.random(len(b)) < np.where(occluded, 0.7, 0.1)
+    kept = b[~miss] + rng.normal(0, 0.04, size=(int((~miss).sum()), 4)) * b[~miss, 3:4]
+    n_fp = int(rng.poisson(0.6))
+    h_fp = rng.uniform(60, 250, size=n_fp)
+    fp = np.column_stack(
+        [rng.uniform(0, WIDTH - 50, n_fp), rng.uniform(0, 250, n_fp), 0.41 * h_fp, h_fp]
+    )
+    scores = np.concatenate([rng.beta(8, 2, len(kept)), rng.beta(2, 2, n_fp)])
+    return np.vstack([kept, fp]), scores
+
+
+def detections_from_gt(gt: MotBoxes, seed: int) -> MotBoxes:
+    """Synthetic detections of a real ground truth (real trajectories, simulated detector)."""
+    rng = np.random.default_rng(seed)
+    det_f, det_b, det_s = [], [], []
+    for t in range(gt.n_frames):
+        boxes, scores = _detect_frame(gt.box[gt.frame == t], rng)
+        keep = scores >= 0.3
+        det_f += [t] * int(keep.sum())
+        det_b += boxes[keep].tolist()
+        det_s += scores[keep].tolist()
+    return MotBoxes(np.array(det_f, np.int64), np.full(len(det_f), -1, np.int64),
+                    np.array(det_b).reshape(-1, 4), np.array(det_s))  # fmt: skip
+
+
 def synthetic_sequence(seed: int, n_frames: int = 150, n_people: int = 14):
     """Return ``(detections, ground_truth)`` MotBoxes of one seeded synthetic sequence."""
     rng = np.random.default_rng(seed)
@@ -63,22 +97,7 @@ def synthetic_sequence(seed: int, n_frames: int = 150, n_people: int = 14):
         gt_f += [t] * len(b)
         gt_i += (present + 1).tolist()
         gt_b += b.tolist()
-        occluded = np.zeros(len(b), dtype=bool)
-        if len(b) > 1:
-            iou = iou_matrix(b, b)
-            np.fill_diagonal(iou, 0.0)
-            bottom = b[:, 1] + b[:, 3]
-            nearer = bottom[None, :] > bottom[:, None]
-            occluded = ((iou > 0.3) & nearer).any(axis=1)
-        miss = rng.random(len(b)) < np.where(occluded, 0.7, 0.1)
-        kept = b[~miss] + rng.normal(0, 0.04, size=(int((~miss).sum()), 4)) * b[~miss, 3:4]
-        n_fp = int(rng.poisson(0.6))
-        h_fp = rng.uniform(60, 250, size=n_fp)
-        fp = np.column_stack(
-            [rng.uniform(0, WIDTH - 50, n_fp), rng.uniform(0, 250, n_fp), 0.41 * h_fp, h_fp]
-        )
-        scores = np.concatenate([rng.beta(8, 2, len(kept)), rng.beta(2, 2, n_fp)])
-        allb = np.vstack([kept, fp])
+        allb, scores = _detect_frame(b, rng)
         keep = scores >= 0.3
         det_f += [t] * int(keep.sum())
         det_b += allb[keep].tolist()
