@@ -133,10 +133,13 @@ def build_story(ch: Chooser, cfg: StoryConfig = StoryConfig(), name: str = "stor
         objects[f"o{i}"] = ObjectSpec(dict(LOOKS[ch.integer(0, n_looks - 1)]), state)
     init = _initial(ch, agents, rooms, tuple(places), tuple(objects))
     sc = Scenario(name, agents, rooms, places, objects, init=tuple(init))
-    beliefs = [_random_belief(ch, sc) for _ in range(ch.integer(0, 2) if ch.chance(0.3) else 0)]
+    beliefs: dict[tuple[tuple[str, ...], tuple[str, ...]], tuple[tuple[str, ...], Term]] = {}
+    for _ in range(ch.integer(1, 3) if ch.chance(0.3) else 0):
+        chain, fl = _random_belief(ch, sc)  # one initial belief per chain and key
+        beliefs.setdefault((chain, _fluent_key(fl)), (chain, fl))
     events = _events(ch, cfg, sc)
     return Scenario(name, agents, rooms, places, objects, init=tuple(init),
-                    beliefs=tuple(beliefs), events=tuple(events))
+                    beliefs=tuple(beliefs.values()), events=tuple(events))
 
 
 def _initial(ch: Chooser, agents: Sequence[str], rooms: Sequence[str], places: Sequence[str],

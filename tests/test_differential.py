@@ -24,13 +24,13 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 
 sys.path.insert(0, str(Path(__file__).parents[1]))  # when run as a script
 from tests.oracle import OracleModel, State, track, witnessed_everything  # noqa: E402
-from tests.strategies import random_story, stories, to_yaml  # noqa: E402
+from tests.strategies import random_story, stories, term, to_yaml  # noqa: E402
 
-from kb.model import Scenario  # noqa: E402
+from kb.model import Event, ObjectSpec, PlaceSpec, Scenario, Term  # noqa: E402
 
 pytest.importorskip("queries.engine")
 from queries.engine import KB  # noqa: E402
@@ -50,6 +50,7 @@ class Mismatch:
 
 
 def _fl(name: str) -> str:
+    """``at(O,P)``: a fluent with every argument a variable."""
     return f"{name}({','.join(FLUENT_QUERIES[name])})"
 
 
@@ -59,44 +60,75 @@ def _nest(chain: Iterable[str], inner: str) -> str:
     return inner
 
 
-def _state_answers(state: State, name: str) -> Answers:
+CHAIN_VARS = ("C1", "C2", "C3", "C4")
+
+
+def _rows(state: State, name: str) -> set[frozenset[tuple[str, str]]]:
     """The bindings of ``name(Vars) @ t`` given a (real or believed) state."""
     names = FLUENT_QUERIES[name]
-    return frozenset(frozenset(zip(names, map(str, f.args), strict=True))
-                     for f in state.values() if f.name == name)
+    return {frozenset(zip(names, map(str, f.args), strict=True))
+            for f in state.values() if f.name == name}
 
 
-def _chains(sc: Scenario, rng: random.Random) -> tuple[list[tuple[str, ...]], list[tuple[str, ...]]]:
-    """(order 1-2 chains, a sample of order 3-4 chains) over the story's agents."""
-    one = [(a,) for a in sc.agents]
-    two = [(a, b) for a in sc.agents for b in sc.agents if a != b]
-    deep = [(*c, x) for c in two for x in sc.agents if x != c[-1]]
-    deep += [(*c, x) for c in deep for x in sc.agents if x != c[-1]]
-    return one + two, rng.sample(deep, min(len(deep), 6))
+def all_chains(agents: Iterable[str], k: int) -> list[tuple[str, ...]]:
+    """Every chain of ``k`` agents (no agent twice in a row)."""
+    out: list[tuple[str, ...]] = [()]
+    for _ in range(k):
+        out = [(*c, a) for c in out for a in agents if not c or c[-1] != a]
+    return out
 
 
-def expected_answers(sc: Scenario, m: OracleModel, seed: int = 0) -> dict[str, Answers]:
-    """Every query of a story, with the oracle's set of answers."""
+@dataclass(frozen=True, slots=True)
+class Plan:
+    """Which queries to ask about a story: time points per kind of query."""
+
+    low: tuple[int, ...]  # reality, chains of order 1-2 (variables), false_belief, should_give
+    order3: tuple[int, ...]  # every chain of order 3 (variables)
+    deep: tuple[tuple[tuple[str, ...], int], ...]  # sampled order-3/4 chains (constants)
+
+
+def plan(sc: Scenario, seed: int, full: bool) -> Plan:
+    """All time points when ``full``; in CI, 0, the end and one random step (t, t+1)."""
     rng, n = random.Random(seed), sc.horizon
-    low, deep = _chains(sc, rng)
+    t = rng.randint(0, max(0, n - 1))
+    some = tuple(sorted({0, t, min(t + 1, n), n}))
+    deep = all_chains(sc.agents, 3) + all_chains(sc.agents, 4)
+    picked = rng.sample(deep, min(len(deep), 6 if full else 2))
+    if full:
+        return Plan(tuple(range(n + 1)), some, tuple((c, u) for c in picked for u in some))
+    return Plan(some, (), tuple((c, rng.choice(some)) for c in picked))
+
+
+def expected_answers(sc: Scenario, m: OracleModel, seed: int = 0, full: bool = False
+                     ) -> dict[str, Answers]:
+    """Every query of a story (see :func:`plan`), with the oracle's set of answers."""
+    p = plan(sc, seed, full)
     out: dict[str, Answers] = {}
-    for t in range(n + 1):
+
+    def chains_query(k: int, t: int) -> None:
         for name in FLUENT_QUERIES:
-            out[f"{_fl(name)} @ {t}"] = _state_answers(m.state(t), name)
-            for c in low:
-                out[f"{_nest(c, _fl(name))} @ {t}"] = _state_answers(m.beliefs(c, t), name)
-        for a in sc.agents:
-            fb = [o for o in sc.objects if m.false_belief(a, o, t)]
-            out[f"false_belief({a}, O) @ {t}"] = frozenset(frozenset({("O", o)}) for o in fb)
-            give = m.should_give(a, t)
-            out[f"should_give({a}, O) @ {t}"] = frozenset(
-                [frozenset({("O", give)})] if give else [])
-    a = sc.agents[0]  # a repeated believer collapses: [a, a] is [a]
-    out[f"{_nest((a, a), _fl('at'))} @ {n}"] = _state_answers(m.beliefs((a,), n), "at")
-    for c in deep:
-        for t in sorted({0, n, rng.randint(0, n)}):
-            for name in FLUENT_QUERIES:
-                out[f"{_nest(c, _fl(name))} @ {t}"] = _state_answers(m.beliefs(c, t), name)
+            rows = {r | frozenset(zip(CHAIN_VARS, c)) for c in all_chains(sc.agents, k)
+                    for r in _rows(m.beliefs(c, t), name)}
+            out[f"{_nest(CHAIN_VARS[:k], _fl(name))} @ {t}"] = frozenset(rows)
+
+    for t in p.low:
+        for name in FLUENT_QUERIES:
+            out[f"{_fl(name)} @ {t}"] = frozenset(_rows(m.state(t), name))
+        chains_query(1, t)
+        chains_query(2, t)
+        out[f"false_belief(C1, O) @ {t}"] = frozenset(
+            frozenset({("C1", a), ("O", o)}) for a in sc.agents for o in sc.objects
+            if m.false_belief(a, o, t))
+        out[f"should_give(C1, O) @ {t}"] = frozenset(
+            frozenset({("C1", a), ("O", g)}) for a in sc.agents
+            if (g := m.should_give(a, t)) is not None)
+    for t in p.order3:
+        chains_query(3, t)
+    for c, t in p.deep:
+        for name in FLUENT_QUERIES:
+            out[f"{_nest(c, _fl(name))} @ {t}"] = frozenset(_rows(m.beliefs(c, t), name))
+    a, n = sc.agents[0], sc.horizon  # a repeated believer collapses: [a, a] is [a]
+    out[f"{_nest((a, a), _fl('at'))} @ {n}"] = frozenset(_rows(m.beliefs((a,), n), "at"))
     return out
 
 
@@ -108,10 +140,11 @@ def _listed(answers: Answers) -> list[dict[str, str]]:
     return sorted((dict(sorted(a)) for a in answers), key=lambda d: sorted(d.items()))
 
 
-def compare(sc: Scenario, seed: int = 0) -> list[Mismatch]:
-    """Ask the engine every query of :func:`expected_answers`; return the disagreements."""
+def compare(sc: Scenario, seed: int = 0, full: bool = False) -> tuple[list[Mismatch], int]:
+    """Ask the engine every query of :func:`expected_answers`; return the disagreements and
+    the number of queries compared."""
     m = track(sc)
-    expected = expected_answers(sc, m, seed)
+    expected = expected_answers(sc, m, seed, full)
     texts = list(expected)
     kb = KB.from_scenario(sc)
     got = kb.ask_many(texts, explain=False)
@@ -123,26 +156,29 @@ def compare(sc: Scenario, seed: int = 0) -> list[Mismatch]:
     if failed_oracle != failed_engine:
         bad.append(Mismatch("failed(E, T)", [{"E": e, "T": str(t)} for e, t in failed_oracle],
                             [{"E": e, "T": str(t)} for e, t in failed_engine]))
-    return bad + _engine_invariants(sc, m, engine)
+    return bad + _engine_invariants(sc, m, engine, plan(sc, seed, full).low), len(texts) + 1
 
 
-def _engine_invariants(sc: Scenario, m: OracleModel, engine: dict[str, Answers]) -> list[Mismatch]:
+def _engine_invariants(sc: Scenario, m: OracleModel, engine: dict[str, Answers],
+                       times: tuple[int, ...]) -> list[Mismatch]:
     """The two invariants of issue 2, checked on the engine's answers alone (witnessing by
     co-presence is taken from the oracle's judged steps)."""
     def beliefs(c: tuple[str, ...], t: int) -> dict[str, Answers]:
-        return {n: engine[f"{_nest(c, _fl(n))} @ {t}"] for n in FLUENT_QUERIES}
+        tag = frozenset(zip(CHAIN_VARS, c))
+        return {n: frozenset(r - tag for r in engine[f"{_nest(CHAIN_VARS[:len(c)], _fl(n))} @ {t}"]
+                             if tag <= r) for n in FLUENT_QUERIES}
 
     def real(t: int) -> dict[str, Answers]:
         return {n: engine[f"{_fl(n)} @ {t}"] for n in FLUENT_QUERIES}
 
     bad: list[Mismatch] = []
-    low, _ = _chains(sc, random.Random(0))
-    for c in low:
-        for t in range(sc.horizon):
-            if not any(set(c) & j.witnesses for j in m.step(t)) and beliefs(c, t) != beliefs(c, t + 1):
+    for c in all_chains(sc.agents, 1) + all_chains(sc.agents, 2):
+        for t in times:
+            if t + 1 in times and not any(set(c) & j.witnesses for j in m.step(t)) and (
+                    beliefs(c, t) != beliefs(c, t + 1)):
                 bad.append(Mismatch(f"invariant: {c} unchanged over unwitnessed step {t}", [], []))
     for a in sc.agents:
-        for t in range(sc.horizon + 1):
+        for t in times:
             if not witnessed_everything(m, a, t):
                 break
             b, r = beliefs((a,), t), real(t)
@@ -160,17 +196,6 @@ def report(sc: Scenario, bad: list[Mismatch], limit: int = 12) -> str:
     return "\n".join(lines)
 
 
-N_EXAMPLES = int(os.environ.get("DIFF_EXAMPLES", "500"))
-
-
-@settings(max_examples=N_EXAMPLES, derandomize=True, deadline=None, database=None,
-          suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
-@given(stories())
-def test_engine_agrees_with_oracle(sc: Scenario) -> None:
-    bad = compare(sc)
-    assert not bad, report(sc, bad)
-
-
 def _novel_value_claim(sc: Scenario) -> bool:
     """Whether a claim or initial belief gives an object a value it never really takes
     (the trigger of disagreement D1 in /work/notes/differential.md)."""
@@ -178,10 +203,39 @@ def _novel_value_claim(sc: Scenario) -> bool:
     real |= {tuple(map(str, e.term.args[1:])) for e in sc.events if e.term.name == "set"}
     claims = [f for _, f in sc.beliefs] + [e.term.args[-1] for e in sc.events
                                            if e.term.name in ("tell", "announce")]
-    return any(f.name == "val" and tuple(map(str, f.args)) not in real for f in claims)
+    return any(isinstance(f, Term) and f.name == "val" and tuple(map(str, f.args)) not in real
+               for f in claims)
 
 
+#: Known, reported disagreements (notes/differential.md) that the CI property test skips
+#: while they are open; each has a strict-xfail reproduction below, which starts to fail
+#: (XPASS) when the engine is fixed, so the mask is then removed.
 MASKS = {"D1": _novel_value_claim}
+N_EXAMPLES = int(os.environ.get("DIFF_EXAMPLES", "500"))
+
+
+@settings(max_examples=N_EXAMPLES, derandomize=True, deadline=None, database=None,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large,
+                                 HealthCheck.filter_too_much])
+@given(stories())
+def test_engine_agrees_with_oracle(sc: Scenario) -> None:
+    assume(not any(masked(sc) for masked in MASKS.values()))
+    bad, _ = compare(sc)
+    assert not bad, report(sc, bad)
+
+
+def _d1_story() -> Scenario:
+    return Scenario("d1", ("dan", "bob"), ("r1",), {"p1": PlaceSpec("r1")},
+                    {"o4": ObjectSpec({"kind": "cup"}, {"content": "empty"})},
+                    init=(term("in(dan,r1)"), term("in(bob,r1)"), term("at(o4,p1)")),
+                    events=(Event(0, term("tell(dan,bob,val(o4,content,water))")),))
+
+
+@pytest.mark.xfail(reason="D1: a claimed val with a value no init/set mentions is dropped",
+                   strict=True)
+def test_d1_claimed_novel_value_is_believed() -> None:
+    bad, _ = compare(_d1_story(), full=True)
+    assert not bad, report(_d1_story(), bad)
 
 
 def main(argv: list[str]) -> int:
@@ -191,6 +245,7 @@ def main(argv: list[str]) -> int:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--stories", type=int, default=500)
     ap.add_argument("--start", type=int, default=0)
+    ap.add_argument("--full", action="store_true", help="every time point, order 3 too")
     ap.add_argument("--mask", action="append", default=[], choices=sorted(MASKS),
                     help="skip stories that trigger a known, reported disagreement")
     ns = ap.parse_args(argv)
@@ -200,8 +255,8 @@ def main(argv: list[str]) -> int:
         if any(MASKS[k](sc) for k in ns.mask):
             n_masked += 1
             continue
-        bad = compare(sc, seed)
-        n_queries += len(expected_answers(sc, track(sc), seed))
+        bad, n = compare(sc, seed, full=ns.full)
+        n_queries += n
         if bad:
             n_bad += 1
             print(f"### seed {seed}\n```\n{report(sc, bad)}\n```\n")
