@@ -29,7 +29,7 @@ from dataclasses import dataclass
 from kb.errors import ScenarioError
 from kb.model import Event, ObjectSpec, PlaceSpec, Scenario, Term
 
-__all__ = ["StoryBuilder", "name_of"]
+__all__ = ["StoryBuilder", "check_question", "name_of"]
 
 log = logging.getLogger(__name__)
 
@@ -49,6 +49,22 @@ def name_of(word: str, where: str) -> str:
             "underscores starting with a letter"
         )
     return name
+
+
+def check_question(scenario: Scenario, query: str, text: str, where: str) -> None:
+    """Every agent and the object a question names must take part in the story's events."""
+    agents = re.findall(r"believes\((\w+),", query)
+    objects = re.findall(r"at\((\w+), P\)", query)
+    for name in agents:
+        if name not in scenario.agents:
+            raise ScenarioError(f"{where}: the question {text!r} asks about '{name}', who takes "
+                                "part in no event of the story; known agents: "
+                                f"{', '.join(scenario.agents)}")
+    for name in objects:
+        if name not in scenario.objects:
+            raise ScenarioError(f"{where}: the question {text!r} asks about the '{name}', which "
+                                "the story never places; known objects: "
+                                f"{', '.join(scenario.objects)}")
 
 
 @dataclass(slots=True)

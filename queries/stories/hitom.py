@@ -32,7 +32,7 @@ from pathlib import Path
 from typing import Any
 
 from kb.errors import ScenarioError
-from queries.stories.builder import StoryBuilder, name_of
+from queries.stories.builder import StoryBuilder, check_question, name_of
 from queries.stories.model import Story, StoryQuestion
 
 __all__ = ["SENTENCES", "hitom_question", "parse_hitom", "read_hitom"]
@@ -147,10 +147,12 @@ def _story(group: list[tuple[int, dict[str, Any]]], index0: int, source: str,
         sentence = re.sub(r"^\d+ ", "", text.strip())
         if sentence:
             _apply(builder, sentence, f"{source}:{lineno0}: story line {number}", skip_unknown)
+    scenario = builder.build()
     questions = []
     for offset, (lineno, record) in enumerate(group):
         where = f"{source}:{lineno}"
         order, query = hitom_question(record["question"].strip(), where)
+        check_question(scenario, query, record["question"], where)
         condition = "tell" if record.get("tell") else "no_tell"
         labels = {"order": str(order), "condition": condition,
                   "length": str(record.get("story_length", "?")),
@@ -159,7 +161,7 @@ def _story(group: list[tuple[int, dict[str, Any]]], index0: int, source: str,
         questions.append(StoryQuestion(index0 + offset, record["id"], record["question"],
                                        query, f"order_{order}",
                                        gold if isinstance(gold, str) else None, labels, where))
-    return Story(builder.build(), tuple(questions), dict(builder.spelling))
+    return Story(scenario, tuple(questions), dict(builder.spelling))
 
 
 def parse_hitom(lines: Iterable[str], source: str, *,

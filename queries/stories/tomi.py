@@ -34,7 +34,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from kb.errors import ScenarioError
-from queries.stories.builder import StoryBuilder, name_of
+from queries.stories.builder import StoryBuilder, check_question, name_of
 from queries.stories.model import Story, StoryQuestion
 
 __all__ = ["SENTENCES", "parse_tomi", "read_tomi", "read_trace", "tomi_question"]
@@ -161,16 +161,18 @@ def _story(blocks: list[_Block], number: int, source: str, skip_unknown: bool,
     builder = StoryBuilder(f"tomi-{number}", source)
     for lineno, text in blocks[0].sentences:
         _apply(builder, text, f"{source}:{lineno}", skip_unknown)
+    scenario = builder.build()
     questions = []
     for block in blocks:
         where = f"{source}:{block.line}"
         kind, query = tomi_question(block.question, where)
+        check_question(scenario, query, block.question, where)
         labels = {"qtype": kind}
         if traces is not None:
             labels = {"qtype": traces[block.index][0], "story_type": traces[block.index][1]}
         questions.append(StoryQuestion(block.index, block.index, block.question, query, kind,
                                        block.answer, labels, where))
-    return Story(builder.build(), tuple(questions), dict(builder.spelling))
+    return Story(scenario, tuple(questions), dict(builder.spelling))
 
 
 def parse_tomi(lines: Iterable[str], source: str, *, skip_unknown: bool = False,

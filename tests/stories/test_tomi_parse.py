@@ -68,7 +68,7 @@ def test_question_forms(question: str, kind: str, query: str) -> None:
 
 def test_upper_case_room_is_lowered_and_spelled_back() -> None:
     story = _one(["1 Liam entered the TV_room.", "2 The lime is in the green_crate.",
-                  "3 Liam exited the TV_room."])
+                  "3 Liam exited the TV_room."], "Where is the lime really?\tgreen_crate\t1")
     assert story.scenario.rooms == ("tv_room",)
     assert story.spelling["tv_room"] == "TV_room"
 
@@ -128,6 +128,10 @@ def test_trace_with_too_few_lines_is_an_error(tmp_path: Path) -> None:
       "3 Where is the x really?\ty\t1"], r"^t\.txt:2: the x is moved before the story says"),
     (["1 Ella entered the garage.", "2 The Ella is in the box.",
       "3 Where is the x really?\ty\t1"], r"^t\.txt:2: 'Ella' is used as a object"),
+    ([*STORY, "7 Where will Aiden look for the spinach?\tx\t1"],
+     r"^t\.txt:7: the question .* asks about 'aiden', who takes part in no event"),
+    ([*STORY, "7 Where is the tangerine really?\tx\t1"],
+     r"^t\.txt:7: the question .* asks about the 'tangerine', which the story never places"),
 ])
 def test_malformed_input_names_the_line(lines: list[str], message: str) -> None:
     with pytest.raises(ScenarioError, match=message):
