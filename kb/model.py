@@ -33,7 +33,7 @@ EVENT_ARITY: dict[str, int] = {
 }
 
 #: Fluent names and their arities.
-FLUENT_ARITY: dict[str, int] = {"at": 2, "held": 2, "in": 2, "val": 3}
+FLUENT_ARITY: dict[str, int] = {"at": 2, "held": 2, "in": 2, "out": 1, "val": 3}
 
 
 @dataclass(frozen=True, slots=True)

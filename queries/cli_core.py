@@ -127,4 +127,31 @@ def demo() -> None:
             click.echo(f"    because: {answer.explanation}")
 
 
+@click.command("reasoning")
+@click.option("--events", default=2000, show_default=True)
+@click.option("--objects", default=16, show_default=True)
+@click.option("--agents", default=3, show_default=True)
+@click.option("--queries", "n_queries", default=1000, show_default=True)
+@click.option("--seed", default=0, show_default=True)
+@click.option("--json", "json_file", type=click.Path(), help="Write the result as JSON to FILE.")
+def bench_reasoning(events: int, objects: int, agents: int, n_queries: int, seed: int,
+                    json_file: str | None) -> None:
+    """Time ground / solve / answer on a seeded random scenario (10 places, 3 rooms).
+
+    \b
+    $ beliefkb bench reasoning --events 200 --queries 100
+    {"answer_s": ..., "events": 200, "ground_s": ..., ...}
+    """
+    from dataclasses import asdict
+
+    from kb.persist import write_atomic
+    from queries.bench_reasoning import run
+
+    result = json.dumps(asdict(run(events, objects, agents, n_queries, seed)), sort_keys=True)
+    if json_file:
+        write_atomic(json_file, result + "\n")
+    click.echo(result)
+
+
 COMMANDS += [query, explain, suite, demo]
+BENCH_COMMANDS += [bench_reasoning]

@@ -2,7 +2,8 @@
 %
 % Defines:   time/1, key/2, value/3, holds/2, ok/2, failed/3, effect/3, keeps/2,
 %            room_of/3, on_place_here/3, within_reach/3, place_here/3
-% Reads:     horizon/1, agent/1, object/1, place/1, room/1, in_room/2, init/1, happens/2
+% Reads:     horizon/1, agent/1, object/1, place/1, room/1, in_room/2, init/1, happens/2,
+%            init_believes/2 (for the values it mentions)
 % Constants: none
 % Paper:     Sec. III (object states s_t, held-by); event effects and preconditions are our extension
 % Tested by: tests/rules/test_world.py
@@ -13,6 +14,7 @@
 
 #defined init/1.
 #defined happens/2.
+#defined init_believes/2.
 
 % --- time points 0..N --------------------------------------------------------
 time(0..N) :- horizon(N).
@@ -27,6 +29,9 @@ key(val(O,K,V), val(O,K)) :- value(O,K,V).
 % Mutable values are those the scenario mentions: initial ones and those set later.
 value(O,K,V) :- init(val(O,K,V)).
 value(O,K,V) :- happens(set(_,O,K,V),_).
+value(O,K,V) :- happens(tell(_,_,val(O,K,V)),_).
+value(O,K,V) :- happens(announce(_,val(O,K,V)),_).
+value(O,K,V) :- init_believes(_,val(O,K,V)).
 
 % --- the initial state: an agent not placed in a room is in no room -----------
 holds(F,0) :- init(F).

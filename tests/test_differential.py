@@ -19,12 +19,14 @@ from __future__ import annotations
 import os
 import random
 import sys
+import tempfile
 from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
 from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import strategies as st
 
 sys.path.insert(0, str(Path(__file__).parents[1]))  # when run as a script
 from tests.oracle import OracleModel, State, track, witnessed_everything  # noqa: E402
@@ -140,19 +142,50 @@ def _listed(answers: Answers) -> list[dict[str, str]]:
     return sorted((dict(sorted(a)) for a in answers), key=lambda d: sorted(d.items()))
 
 
-def compare(sc: Scenario, seed: int = 0, full: bool = False) -> tuple[list[Mismatch], int]:
+Distrust = frozenset[tuple[str, str, int]]
+
+
+def random_distrust(sc: Scenario, seed: int) -> Distrust:
+    """Now and then, a listener who distrusts a speaker (at every step or at some steps),
+    given to the engine as ``distrust/3`` facts of a user rule file (issue 3's hook)."""
+    rng = random.Random(7919 * seed + 1)
+    if len(sc.agents) < 2 or not sc.horizon or rng.random() > 0.35:
+        return frozenset()
+    out: set[tuple[str, str, int]] = set()
+    for _ in range(rng.randint(1, 2)):
+        listener, speaker = rng.sample(sc.agents, 2)
+        steps = (range(sc.horizon) if rng.random() < 0.5
+                 else rng.sample(range(sc.horizon), min(2, sc.horizon)))
+        out |= {(listener, speaker, t) for t in steps}
+    return frozenset(out)
+
+
+def _engine(sc: Scenario, texts: list[str], distrust: Distrust) -> tuple[list, list]:
+    """The engine's answers and failures, with ``distrust`` as a user rule file."""
+    with tempfile.TemporaryDirectory() as tmp:
+        rules = []
+        if distrust:
+            path = Path(tmp) / "distrust.lp"
+            path.write_text("".join(f"distrust({a},{b},{t}).\n" for a, b, t in sorted(distrust)),
+                            encoding="utf-8")
+            rules.append(path)
+        kb = KB.from_scenario(sc, rules)
+        return kb.ask_many(texts, explain=False), kb.failures
+
+
+def compare(sc: Scenario, seed: int = 0, full: bool = False, distrust: Distrust = frozenset()
+            ) -> tuple[list[Mismatch], int]:
     """Ask the engine every query of :func:`expected_answers`; return the disagreements and
     the number of queries compared."""
-    m = track(sc)
+    m = track(sc, distrust=lambda listener, speaker, t: (listener, speaker, t) in distrust)
     expected = expected_answers(sc, m, seed, full)
     texts = list(expected)
-    kb = KB.from_scenario(sc)
-    got = kb.ask_many(texts, explain=False)
+    got, failures = _engine(sc, texts, distrust)
     engine = {q: _as_set(a) for q, a in zip(texts, got, strict=True)}
     bad = [Mismatch(q, _listed(expected[q]), _listed(engine[q])) for q in texts
            if engine[q] != expected[q]]
     failed_oracle = sorted((str(e), t) for e, t, _ in m.failed())
-    failed_engine = sorted({(e, t) for e, t, _ in kb.failures})  # one line per reason
+    failed_engine = sorted({(e, t) for e, t, _ in failures})  # one line per reason
     if failed_oracle != failed_engine:
         bad.append(Mismatch("failed(E, T)", [{"E": e, "T": str(t)} for e, t in failed_oracle],
                             [{"E": e, "T": str(t)} for e, t in failed_engine]))
@@ -188,9 +221,11 @@ def _engine_invariants(sc: Scenario, m: OracleModel, engine: dict[str, Answers],
     return bad
 
 
-def report(sc: Scenario, bad: list[Mismatch], limit: int = 12) -> str:
+def report(sc: Scenario, bad: list[Mismatch], distrust: Distrust = frozenset(),
+           limit: int = 12) -> str:
     """A readable account of the disagreements of one story (YAML scenario + queries)."""
-    lines = [to_yaml(sc), f"{len(bad)} disagreement(s):"]
+    facts = " ".join(f"distrust({a},{b},{t})." for a, b, t in sorted(distrust))
+    lines = [to_yaml(sc), f"# rule file: {facts}" if facts else "", f"{len(bad)} disagreement(s):"]
     for mm in bad[:limit]:
         lines.append(f"  {mm.query}\n    oracle: {mm.oracle}\n    engine: {mm.engine}")
     return "\n".join(lines)
@@ -210,18 +245,19 @@ def _novel_value_claim(sc: Scenario) -> bool:
 #: Known, reported disagreements (notes/differential.md) that the CI property test skips
 #: while they are open; each has a strict-xfail reproduction below, which starts to fail
 #: (XPASS) when the engine is fixed, so the mask is then removed.
-MASKS = {"D1": _novel_value_claim}
+MASKS: dict = {}  # D1 fixed (world.lp: claimed and initially believed values have keys)
 N_EXAMPLES = int(os.environ.get("DIFF_EXAMPLES", "500"))
 
 
 @settings(max_examples=N_EXAMPLES, derandomize=True, deadline=None, database=None,
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large,
                                  HealthCheck.filter_too_much])
-@given(stories())
-def test_engine_agrees_with_oracle(sc: Scenario) -> None:
+@given(stories(), st.integers(0, 2**16))
+def test_engine_agrees_with_oracle(sc: Scenario, seed: int) -> None:
     assume(not any(masked(sc) for masked in MASKS.values()))
-    bad, _ = compare(sc)
-    assert not bad, report(sc, bad)
+    distrust = random_distrust(sc, seed)
+    bad, _ = compare(sc, seed, distrust=distrust)
+    assert not bad, report(sc, bad, distrust)
 
 
 def _d1_story() -> Scenario:
@@ -231,8 +267,6 @@ def _d1_story() -> Scenario:
                     events=(Event(0, term("tell(dan,bob,val(o4,content,water))")),))
 
 
-@pytest.mark.xfail(reason="D1: a claimed val with a value no init/set mentions is dropped",
-                   strict=True)
 def test_d1_claimed_novel_value_is_believed() -> None:
     bad, _ = compare(_d1_story(), full=True)
     assert not bad, report(_d1_story(), bad)
@@ -255,11 +289,12 @@ def main(argv: list[str]) -> int:
         if any(MASKS[k](sc) for k in ns.mask):
             n_masked += 1
             continue
-        bad, n = compare(sc, seed, full=ns.full)
+        distrust = random_distrust(sc, seed)
+        bad, n = compare(sc, seed, full=ns.full, distrust=distrust)
         n_queries += n
         if bad:
             n_bad += 1
-            print(f"### seed {seed}\n```\n{report(sc, bad)}\n```\n")
+            print(f"### seed {seed}\n```\n{report(sc, bad, distrust)}\n```\n")
     print(f"{ns.stories - n_masked} stories compared ({n_masked} masked), {n_queries} queries, "
           f"{n_bad} stories with disagreements", file=sys.stderr)
     return 1 if n_bad else 0
