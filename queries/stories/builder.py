@@ -34,6 +34,7 @@ __all__ = ["StoryBuilder", "check_question", "name_of"]
 log = logging.getLogger(__name__)
 
 _NAME = re.compile(r"[a-z][a-z0-9_]*")
+_A = {"agent": "an agent", "room": "a room", "object": "an object", "place": "a container"}
 
 
 def name_of(word: str, where: str) -> str:
@@ -109,8 +110,8 @@ class StoryBuilder:
              "place": self._places}[sort].append(name)
         elif known != sort:
             raise ScenarioError(
-                f"{where}: '{word}' is used as a {sort} but was already a {known}; a name "
-                "must be one sort only"
+                f"{where}: '{word}' is used as {_A[sort]} but was already {_A[known]}; a "
+                "name must be one sort only"
             )
         return name
 
@@ -137,7 +138,7 @@ class StoryBuilder:
             self._events.append(Event(self._step, term, where))
         self._step += 1
 
-    def _in_room(self, agent: str, word: str, where: str) -> str:
+    def _in_room(self, agent: str, where: str) -> str:
         room = self._agent_room.get(agent)
         if room is None:
             raise ScenarioError(f"{where}: {self.spelling[agent]} is in no room here; "
@@ -171,7 +172,7 @@ class StoryBuilder:
     def exit(self, agent_word: str, room_word: str, where: str) -> None:
         """``A exited the R.``: A leaves R and is in no room."""
         agent, room = self.agent(agent_word, where), self.room(room_word, where)
-        if self._in_room(agent, agent_word, where) != room:
+        if self._in_room(agent, where) != room:
             here = self.spelling[self._agent_room[agent] or ""]
             raise ScenarioError(f"{where}: {agent_word} exited the {room_word} but is in "
                                 f"the {here}")
@@ -181,7 +182,7 @@ class StoryBuilder:
     def stay(self, agent_word: str, room_word: str, where: str) -> None:
         """``A made no movements and stayed in the R ...``: checked, no event."""
         agent, room = self.agent(agent_word, where), self.room(room_word, where)
-        if self._in_room(agent, agent_word, where) != room:
+        if self._in_room(agent, where) != room:
             here = self.spelling[self._agent_room[agent] or ""]
             raise ScenarioError(f"{where}: {agent_word} stayed in the {room_word} but is "
                                 f"in the {here}")
@@ -206,7 +207,7 @@ class StoryBuilder:
         """``A moved the O to the C.``: C and O's container are in A's room."""
         agent, obj = self.agent(agent_word, where), self.obj(obj_word, where)
         place = self.place(place_word, where)
-        room = self._in_room(agent, agent_word, where)
+        room = self._in_room(agent, where)
         source = self._obj_place.get(obj)
         if source is None:
             raise ScenarioError(f"{where}: the {obj_word} is moved before the story says "
@@ -221,7 +222,7 @@ class StoryBuilder:
         """A public claim (``listener_word`` None: ``announce``) or a private ``tell``."""
         speaker, obj = self.agent(speaker_word, where), self.obj(obj_word, where)
         place = self.place(place_word, where)
-        self._in_room(speaker, speaker_word, where)
+        self._in_room(speaker, where)
         real = self._obj_place.get(obj)
         if real is None:
             raise ScenarioError(f"{where}: a claim about the {obj_word} before the story "

@@ -127,7 +127,7 @@ def test_trace_with_too_few_lines_is_an_error(tmp_path: Path) -> None:
     (["1 Ella entered the garage.", "2 Ella moved the x to the box.",
       "3 Where is the x really?\ty\t1"], r"^t\.txt:2: the x is moved before the story says"),
     (["1 Ella entered the garage.", "2 The Ella is in the box.",
-      "3 Where is the x really?\ty\t1"], r"^t\.txt:2: 'Ella' is used as a object"),
+      "3 Where is the x really?\ty\t1"], r"^t\.txt:2: 'Ella' is used as an object but was already an agent"),
     ([*STORY, "7 Where will Aiden look for the spinach?\tx\t1"],
      r"^t\.txt:7: the question .* asks about 'aiden', who takes part in no event"),
     ([*STORY, "7 Where is the tangerine really?\tx\t1"],
