@@ -32,6 +32,9 @@ log = logging.getLogger(__name__)
 
 __all__ = ["Assignment", "resolve_identities", "resolve_views"]
 
+#: Below this many entities + proposals a view is solved whole (splitting costs more).
+SMALL_PROBLEM = 64
+
 
 @dataclass(frozen=True, slots=True)
 class Assignment:
@@ -276,11 +279,12 @@ def _components(
     A pair that costs at least ``missed + new`` can be replaced by "missed" plus "new"
     at no loss, so only cheaper pairs link entities and proposals; the components of
     that bipartite graph are independent problems. With an unmissable entity
-    (``missed = inf``) the whole view is solved at once, so infeasibility is reported.
+    (``missed = inf``) the whole view is solved at once, so infeasibility is reported;
+    so are small views, where finding components costs more than it saves.
     """
-    if not np.isfinite(missed).all():
-        return resolve_identities(cost, missed, new, view=view, frame=frame).pairs
     n, m = cost.shape
+    if not np.isfinite(missed).all() or n + m <= SMALL_PROBLEM:
+        return resolve_identities(cost, missed, new, view=view, frame=frame).pairs
     compete = np.isfinite(cost) & (cost - missed[:, None] < new[None, :])
     rows, cols = np.nonzero(compete)
     if len(rows) == 0:

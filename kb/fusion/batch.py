@@ -108,8 +108,10 @@ class CameraRig:
 
         Rows whose ray does not meet the plane in front of the camera are NaN.
         """
-        d = self.ray[view, :, :2] @ uv[:, :, None]
-        d = d[:, :, 0] + self.ray[view, :, 2]
+        # every pixel through every view's rays (V, M, 3), then each pixel's own view
+        d = (uv @ self.ray[:, :, :2].transpose(0, 2, 1) + self.ray[:, None, :, 2])[
+            view, np.arange(len(uv))
+        ]
         c = self.centre[view]
         with np.errstate(divide="ignore", invalid="ignore"):
             s = (z - c[:, 2]) / d[:, 2]

@@ -133,3 +133,22 @@ def test_resolve_views_matches_per_view_brute_force(seed, spread):
     for v in range(n_views):  # at most one proposal per entity and view
         ents = pairs[view[pairs[:, 1]] == v, 0]
         assert len(ents) == len(set(ents.tolist()))
+
+
+@pytest.mark.parametrize("seed", range(10))
+def test_resolve_views_large_sparse_matches_whole_view_solution(seed):
+    """Large views (split into components) reach the cost of solving each view whole."""
+    from kb.fusion.assignment import resolve_views
+
+    rng = np.random.default_rng(seed)
+    n, per_view = 40, 45
+    view = np.repeat([0, 1], per_view)
+    pos_e, pos_p = rng.uniform(0, 10, (n, 2)), rng.uniform(0, 10, (2 * per_view, 2))
+    cost = np.linalg.norm(pos_e[:, None] - pos_p[None], axis=2)
+    cost[cost > 1.5] = np.inf
+    missed, new = np.full((n, 2), 0.6), np.full(2 * per_view, 0.6)
+    pairs, unmatched = resolve_views(cost, view, missed, new)
+    expected = sum(
+        resolve_identities(cost[:, view == v], missed[:, v], new[view == v]).cost for v in (0, 1)
+    )
+    assert _views_total(cost, view, missed, new, pairs, unmatched) == pytest.approx(expected)

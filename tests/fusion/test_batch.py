@@ -35,11 +35,15 @@ def test_backproject_matches_each_camera_and_round_trips(seed):
 
 def test_visible_agrees_with_projection():
     rng = np.random.default_rng(7)
-    pts = np.column_stack([rng.uniform(-3, 5, 200), rng.uniform(-4, 4, 200), rng.uniform(0, 2, 200)])
+    pts = np.column_stack(
+        [rng.uniform(-3, 5, 200), rng.uniform(-4, 4, 200), rng.uniform(0, 2, 200)]
+    )
     vis = CameraRig(CAMS).visible(pts)
     for k, cam in enumerate(CAMS):
         uv, depth = cam.project(pts)
-        inside = (depth > 0) & (uv[:, 0] >= 0) & (uv[:, 0] < 640) & (uv[:, 1] >= 0) & (uv[:, 1] < 480)
+        inside = (
+            (depth > 0) & (uv[:, 0] >= 0) & (uv[:, 0] < 640) & (uv[:, 1] >= 0) & (uv[:, 1] < 480)
+        )
         assert (vis[k] == inside).all()
     assert vis.any()
     assert not vis.all()
