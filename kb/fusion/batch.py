@@ -96,6 +96,8 @@ class CameraRig:
         R = np.stack([np.asarray(c.R, dtype=np.float64) for c in cameras])  # type: ignore[attr-defined]
         t = np.stack([np.asarray(c.t, dtype=np.float64) for c in cameras])  # type: ignore[attr-defined]
         self.ray = np.transpose(R, (0, 2, 1)) @ np.linalg.inv(K)
+        self._ray_uv = np.ascontiguousarray(self.ray[:, :, :2].transpose(0, 2, 1))  # (V, 2, 3)
+        self._ray_1 = np.ascontiguousarray(self.ray[:, None, :, 2])  # (V, 1, 3)
         self.centre = -np.einsum("vji,vj->vi", R, t)
         self.P = K @ np.concatenate([R, t[:, :, None]], axis=2)
         self.size = np.array([[c.width, c.height] for c in cameras], dtype=np.float64)  # type: ignore[attr-defined]

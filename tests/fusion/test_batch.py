@@ -77,3 +77,42 @@ def test_stack_views_sorts_by_view_and_keeps_indices():
     agents = stack_views(views, 1)
     assert agents.view.tolist() == [0, 1, 1]
     assert agents.uv[0].tolist() == [10.0 + 5.0, 20.0]
+
+
+def test_proposals_from_records_builds_arrays():
+    from kb.errors import PerceptionInputError
+    from kb.fusion.views import proposals_from_records
+    from perception.records import Detection, Pose
+
+    feat = np.array([1.0, 0.0], dtype=np.float32)
+    dets = [
+        Detection(
+            0, 3, (10.0, 20.0, 4.0, 8.0), 0.9, "cup", {"colour": {"red": 0.8, "blue": 0.2}}, feat
+        ),
+        Detection(0, 3, (50.0, 20.0, 4.0, 8.0), 0.7, "cup", {}, feat),
+    ]
+    pose = Pose(0, 3, (100.0, 50.0, 40.0, 160.0), 0.95, np.zeros((17, 3), np.float32))
+    p = proposals_from_records(0, 3, dets, [pose], {"colour": ("red", "blue", "white")})
+    assert p.obj_box.shape == (2, 4)
+    assert p.obj_attr_prob[0].tolist() == [[0.8, 0.2, 0.0], [1 / 3, 1 / 3, 1 / 3]]
+    assert p.obj_attr.tolist() == [[0], [0]]
+    assert p.obj_feature.shape == (2, 2)
+    assert p.agent_box.tolist() == [[100.0, 50.0, 40.0, 160.0]]
+    assert p.agent_feature.shape == (1, 0)
+    mixed = [dets[0], Detection(0, 3, (1.0, 1.0, 1.0, 1.0), 0.5)]
+    with pytest.raises(
+        PerceptionInputError, match="view 0 frame 3: some proposals have appearance"
+    ):
+        proposals_from_records(0, 3, mixed, [], {})
+
+
+def test_rig_accepts_the_calibration_camera():
+    """The pinhole camera of perception/calibration.py plugs into the rig (when present)."""
+    calibration = pytest.importorskip("perception.calibration")
+    cam = calibration.look_at((0.0, -3.0, 2.0), (0.0, 0.0, 0.5))
+    rig = CameraRig([cam])
+    uv = np.array([[300.0, 400.0], [100.0, 300.0]])
+    assert np.allclose(rig.backproject(uv, np.zeros(2, dtype=np.int64), 0.75),
+                       cam.backproject_to_plane(uv, 0.75))  # fmt: skip
+    pts = np.array([[0.0, 0.0, 0.5], [0.0, -5.0, 0.5]])
+    assert rig.visible(pts)[0].tolist() == [True, False]
