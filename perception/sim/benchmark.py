@@ -47,3 +47,35 @@ def run_detection_bench(scenes: int, frames: int, views: int, seed: int = 0) -> 
     return {"view_frames": vf, "seconds": round(total, 2), "script_seconds": round(t_script, 2),
             "scene_seconds": round(t_scene, 2), "view_frames_per_s": round(vf / total, 1),
             "object_detections": n_obj, "person_detections": n_pose, "peak_rss_mb": peak_rss_mb()}
+
+
+def run_render_bench(frames: int = 600, views: int = 4, seed: int = 0, encode_dir: str | None = None,
+                     motion_blur: bool = False) -> dict[str, float]:
+    """Frames per second per view of the renderer on a random scene (``frames`` per view).
+
+    With ``encode_dir`` the frames are also written as mp4v video there, and the
+    encoding time is included in a second figure.
+    """
+    from pathlib import Path
+
+    from perception.sim.render import RenderOptions, ViewRenderer, render_view
+
+    script = random_script(scene_seed(seed, 0), frames=max(frames, 600), name="render_bench")
+    scene = build_scene(script, seed=seed, views=views, frames=frames)
+    opt = RenderOptions(seed=seed, motion_blur=motion_blur)
+    per_view = []
+    for v in range(views):
+        r = ViewRenderer(scene.timeline, v, opt)
+        t0 = time.perf_counter()
+        for f in range(frames):
+            r.frame(f)
+        per_view.append(frames / (time.perf_counter() - t0))
+    out = {"frames_per_view": frames, "views": views, "render_fps_per_view": round(min(per_view), 1),
+           "render_fps_per_view_mean": round(sum(per_view) / views, 1)}
+    if encode_dir is not None:
+        t0 = time.perf_counter()
+        for v in range(views):
+            render_view(scene.timeline, v, Path(encode_dir) / f"view{v}", "video", opt)
+        out["render_and_encode_fps_per_view"] = round(frames * views / (time.perf_counter() - t0), 1)
+    out["peak_rss_mb"] = peak_rss_mb()
+    return out

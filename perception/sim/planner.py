@@ -157,7 +157,7 @@ class _Planner:
         p = self.w.places[place]
         stand = stand_point(self.w, p, np.asarray(slot), m.xy)
         walk = m.walk_frames(route(self.w, self.room[a], m.xy, p.room, stand)) if self.room[a] else 0
-        self._wait_for(a, o, walk + REACH_UP)
+        self._wait_for(a, o, walk + REACH_UP - 1)
         self._go_to_slot(a, step, place, slot)
         start, peak = m.reach(self._hand_target(o, slot), carry_after=True)
         self.plan.events.append(SimEvent(start, "reach", (self.w.agents[a].name, self.w.objects[o].name)))
@@ -266,8 +266,9 @@ class _Planner:
         self.plan.hands.append(Hand(peak, o1, -1, p2, s2))
         self._rest(o1, p2, s2, peak)
         self.loc[o2] = ("held", a, s2)
-        self._release(a, o2, p1, s1, step, None)
-        self.plan.events.append(SimEvent(m.frame - 1, "swap", (self.w.agents[a].name, n1, n2)))
+        end = self._release(a, o2, p1, s1, step, None)
+        self.free_from[o1] = max(self.free_from[o1], end + 1)  # nobody takes o1 before the swap is done
+        self.plan.events.append(SimEvent(end, "swap", (self.w.agents[a].name, n1, n2)))
 
     def _do_empty(self, a: int, step: Step) -> None:
         self._set(a, step, "content", "empty")

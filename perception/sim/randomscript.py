@@ -3,7 +3,8 @@
 :func:`random_script` draws a cast of cups (several visually identical pairs), an
 initial layout over both rooms and a sequence of actions (put down, pick up, move
 within a room, carry to another room, swap, enter, exit, wait, reach), tracking the
-symbolic state in file order so every step is valid. The scene is then simulated,
+symbolic state in file order so every step is valid. Only a random 40-65 % of the
+cups are ever handled; the rest stay where they start (the paper's "0 interactions"). The scene is then simulated,
 and redrawn (with a derived seed) until at least one person ends with a false belief
 about some object, as every scene of the paper's dataset contains a false-belief test.
 """
@@ -17,8 +18,10 @@ import numpy as np
 from kb.errors import ScenarioError
 from perception.sim.beliefs import compute_beliefs, true_token
 from perception.sim.layout import default_world
-from perception.sim.scene import simulate
+from perception.sim.planner import plan_script
+from perception.sim.scene import cast_world, simulate
 from perception.sim.script import Script, Step
+from perception.sim.timeline import natural_length
 from perception.sim.world import COLOURS, MATERIALS, ObjectSpec, World
 
 log = logging.getLogger(__name__)
@@ -52,6 +55,10 @@ class _Gen:
         self.held: dict[str, str] = {}
         self.room: dict[str, str | None] = {}
         self.steps: list[Step] = []
+        # only some cups are handled; the others stay put all scene (0 interactions)
+        names = [o.name for o in world.objects]
+        k = max(4, round(len(names) * rng.uniform(0.4, 0.65)))
+        self.active = {names[i] for i in rng.permutation(len(names))[:k]}
 
     def count(self, place: str) -> int:
         return sum(1 for p in self.at.values() if p == place)
@@ -61,7 +68,7 @@ class _Gen:
         return str(self.rng.choice(cands)) if cands else None
 
     def objects_in(self, room: str) -> list[str]:
-        return sorted(o for o, p in self.at.items() if self.w.place(p).room == room)
+        return sorted(o for o, p in self.at.items() if self.w.place(p).room == room and o in self.active)
 
     def step(self, agent: str) -> None:
         r, rng = self.room[agent], self.rng
@@ -133,13 +140,35 @@ def _draw(world: World, seed: int, frames: int, name: str) -> Script:
         g.room[a.name] = r
         if r is not None:
             init_agents.append((a.name, r, None))
-    n_steps = max(6, int(3 * frames / 110))
+    n_steps = max(6, int(2 * frames / 110))
     for _ in range(n_steps):
         g.step(str(rng.choice([a.name for a in world.agents])))
-    return Script(name=name, objects=cups, agents=tuple(a.name for a in world.agents),
-                  initial_at=tuple(sorted(initial_at.items())), initial_held=(),
-                  initial_agents=tuple(init_agents), steps=tuple(g.steps), frames=frames,
-                  description=f"random scene, seed {seed}")
+
+    def make(k: int) -> Script:
+        return Script(name=name, objects=cups, agents=tuple(a.name for a in world.agents),
+                      initial_at=tuple(sorted(initial_at.items())), initial_held=(),
+                      initial_agents=tuple(init_agents), steps=tuple(g.steps[:k]), frames=frames,
+                      description=f"random scene, seed {seed}")
+
+    return make(_fitting_prefix(world, make, len(g.steps), frames))
+
+
+def _fitting_prefix(world: World, make, n: int, frames: int) -> int:  # type: ignore[no-untyped-def]
+    """The most steps whose plan ends before ``frames`` (no action is cut mid-way)."""
+    def fits(k: int) -> bool:
+        script = make(k)
+        return natural_length(plan_script(cast_world(world, script), script)) < frames
+
+    lo, hi = 0, n
+    if fits(n):
+        return n
+    while lo < hi - 1:  # fits(lo) holds, fits(hi) does not
+        mid = (lo + hi) // 2
+        if fits(mid):
+            lo = mid
+        else:
+            hi = mid
+    return lo
 
 
 def false_beliefs(script: Script, world: World | None = None) -> list[tuple[str, str]]:
