@@ -105,23 +105,54 @@ class CameraRig:
     def __len__(self) -> int:
         return len(self.centre)
 
-    def backproject(self, uv: np.ndarray, view: np.ndarray, z: float) -> np.ndarray:
-        """(M, 2) pixels of views ``view`` (M,) -> (M, 3) world points on plane ``z``.
+    def rays(self, uv: np.ndarray, view: np.ndarray) -> np.ndarray:
+        """(M, 3) world directions (not normalised) of the rays through pixels ``uv``."""
+        # every pixel through every view's rays (V, M, 3), then each pixel's own view
+        return (uv @ self._ray_uv + self._ray_1)[view, np.arange(len(uv))]
+
+    def backproject(self, uv: np.ndarray, view: np.ndarray, z: float | np.ndarray) -> np.ndarray:
+        """(M, 2) pixels of views ``view`` (M,) -> (M, 3) world points on plane(s) ``z``.
 
         Rows whose ray does not meet the plane in front of the camera are NaN.
         """
-        # every pixel through every view's rays (V, M, 3), then each pixel's own view
-        d = (uv @ self.ray[:, :, :2].transpose(0, 2, 1) + self.ray[:, None, :, 2])[
-            view, np.arange(len(uv))
-        ]
+        d = self.rays(uv, view)
         c = self.centre[view]
         with np.errstate(divide="ignore", invalid="ignore"):
             s = (z - c[:, 2]) / d[:, 2]
         s[~(s > 0)] = np.nan
         return c + s[:, None] * d
 
+    def backproject_surfaces(
+        self, uv: np.ndarray, view: np.ndarray, surfaces: np.ndarray, default_z: float
+    ) -> np.ndarray:
+        """(M, 3) world points on the first support surface each pixel's ray meets.
+
+        ``surfaces`` is (S, 5) rows ``x0, y0, x1, y1, z`` (resting regions of tables,
+        shelves, containers, metres). A ray may cross several surface planes inside their
+        regions; the first one along the ray (nearest the camera) is where the object
+        rests. Rays meeting none fall back to the plane ``default_z``.
+        """
+        world = self.backproject(uv, view, default_z)
+        if len(surfaces) == 0 or len(uv) == 0:
+            return world
+        c = self.centre[view]
+        d = self.rays(uv, view)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            s = (surfaces[:, 4:5] - c[None, :, 2]) / d[None, :, 2]  # (S, M)
+        hit = c[None] + s[:, :, None] * d[None]  # (S, M, 3)
+        inside = (
+            (s > 0)
+            & (hit[:, :, 0] >= surfaces[:, 0:1]) & (hit[:, :, 0] <= surfaces[:, 2:3])
+            & (hit[:, :, 1] >= surfaces[:, 1:2]) & (hit[:, :, 1] <= surfaces[:, 3:4])
+        )  # fmt: skip
+        s = np.where(inside, s, np.inf)
+        first = s.argmin(axis=0)
+        on_surface = np.isfinite(s[first, np.arange(len(uv))])
+        world[on_surface] = hit[first[on_surface], np.flatnonzero(on_surface)]
+        return world
+
     def metres_per_pixel(
-        self, uv: np.ndarray, view: np.ndarray, z: float, world: np.ndarray
+        self, uv: np.ndarray, view: np.ndarray, z: float | np.ndarray, world: np.ndarray
     ) -> np.ndarray:
         """(M,) metres moved on plane ``z`` by one pixel down from ``uv`` (``world`` = its back-projection).
 

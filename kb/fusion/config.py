@@ -63,7 +63,11 @@ class FusionConfig:
         where that is larger (box noise grows with box size, and far from the camera
         one pixel spans more of the plane).
     object_z : float
-        Height (metres) of the plane on which new or put-down objects are back-projected.
+        Height (metres) of the plane on which objects are back-projected when their ray
+        meets none of ``surfaces``.
+    surfaces : numpy.ndarray
+        (S, 5) support surfaces ``x0, y0, x1, y1, z`` (the place map: tables, shelves,
+        containers, metres); empty = one plane at ``object_z``.
     hand_z : float
         Height (metres) given to a carried object.
     reach : float
@@ -83,6 +87,7 @@ class FusionConfig:
     agent_gate: float = 1.5
     gate_box: float = 0.25
     object_z: float = 0.75
+    surfaces: np.ndarray = field(default_factory=lambda: np.zeros((0, 5)))
     hand_z: float = 1.0
     reach: float = 0.8
     take_after: int = 2

@@ -4,8 +4,8 @@ Builds, for the entities of one kind and the proposals of all views, the (N, M) 
 of :func:`kb.fusion.energies.total_energy` with the forbidden pairs set to ``inf``, the
 (M, 3) world position of each proposal, and the price of a new entity per proposal.
 World positions come from back-projecting the bottom centre of each box onto a
-horizontal plane: the floor for agents, the support plane ``object_z`` for objects
-(one plane for all surfaces: a skeleton simplification). A carried object is
+horizontal plane: the floor for agents; for objects, the first support surface of the
+place map (``FusionConfig.surfaces``) the ray meets, else the plane ``object_z``. A carried object is
 taken to be hidden in the hand, so a proposal matched to a held object means it was put
 down: its E_ST is that of the transition held -> free.
 """
@@ -105,7 +105,7 @@ def object_cost(x: CostInputs, cfg: FusionConfig):
     kappa_prev = np.concatenate([x.kappa_prev, x.kappa[len(x.kappa_prev) :]])
     expected = x.pos.copy()
     expected[held] += (x.kappa - kappa_prev)[x.holder[held] - 1]
-    world = x.rig.backproject(b.uv, b.view, cfg.object_z)
+    world = x.rig.backproject_surfaces(b.uv, b.view, cfg.surfaces, cfg.object_z)
     spatial = _finite(spatial_energy(expected, b.uv, lambda _uv: world))  # f applied once above
     e_d = detection_energy(b.score)
     attr = b.attr if x.attr.shape[1] else None

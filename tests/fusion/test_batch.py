@@ -116,3 +116,16 @@ def test_rig_accepts_the_calibration_camera():
                        cam.backproject_to_plane(uv, 0.75))  # fmt: skip
     pts = np.array([[0.0, 0.0, 0.5], [0.0, -5.0, 0.5]])
     assert rig.visible(pts)[0].tolist() == [True, False]
+
+
+def test_backproject_surfaces_finds_the_first_surface_hit():
+    rig = CameraRig(CAMS[:1])
+    shelf = (0.5, 0.8, 1.5, 1.2, 1.0)  # x0, y0, x1, y1, z
+    table = (0.0, 0.0, 2.0, 2.0, 0.75)  # larger, lower: under the shelf too
+    surfaces = np.array([table, shelf])
+    on_shelf, on_table, off = [1.0, 1.0, 1.0], [1.0, 0.3, 0.75], [3.5, 3.0, 0.0]
+    uv, _ = CAMS[0].project(np.array([on_shelf, on_table, off]))
+    world = rig.backproject_surfaces(uv, np.zeros(3, dtype=np.int64), surfaces, default_z=0.0)
+    assert np.allclose(world[0], on_shelf)
+    assert np.allclose(world[1], on_table)
+    assert np.allclose(world[2], off)  # no surface: the default plane
