@@ -102,7 +102,7 @@ class NoiseModel:
 
 
 #: Calibration factor of the default preset (``docs/simulator.md``, "Calibration").
-DEFAULT_SCALE = 0.936
+DEFAULT_SCALE = 1.01
 
 PRESETS: dict[str, NoiseModel] = {
     "clean": NoiseModel(miss_base=0.0, size_mid=-1e9, vis_min=0.0, vis_power=0.0, person_miss_base=0.0,

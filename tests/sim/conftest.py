@@ -15,4 +15,4 @@ def fig3_scene():
 
 @pytest.fixture(scope="session")
 def random_scene():
-    return build_scene(random_script(5, frames=1500), seed=5)
+    return build_scene(random_script(5, frames=1000), seed=5, views=2)

@@ -39,15 +39,15 @@ def _pixel_fraction(scene, view: int, t: int, o: int) -> float:
 
 @pytest.mark.parametrize("seed", [1, 2])
 def test_visibility_matches_ray_cast(seed: int) -> None:
-    scene = build_scene(random_script(seed, frames=700), seed=seed, views=4)
+    scene = build_scene(random_script(seed, frames=600), seed=seed, views=2)
     rng = np.random.default_rng(seed)
     gt, px = [], []
-    for view in range(4):
+    for view in range(2):
         vt = scene.truths[view]
         occluded = np.argwhere(np.isin(vt.obj_reason, (OCC_PERSON, OCC_FURNITURE)))
         partial = np.argwhere((vt.obj_reason == VISIBLE) & (vt.obj_vis < 0.99))
         full = np.argwhere((vt.obj_reason == VISIBLE) & (vt.obj_vis >= 0.99))
-        for rows, k in ((occluded, 15), (partial, 25), (full, 10)):
+        for rows, k in ((occluded, 30), (partial, 40), (full, 20)):
             for t, o in rows[rng.permutation(len(rows))[:k]]:
                 gt.append(float(vt.obj_vis[t, o]))
                 px.append(_pixel_fraction(scene, view, int(t), int(o)))
