@@ -116,6 +116,38 @@ def scene_cmd(script: str, seed: int, views: str, frames: int, noise: str, rende
         click.echo(f"{e.frame} {e.term} {','.join(e.witnesses)}")
 
 
+@sim.command("render")
+@click.argument("scene_dir", type=click.Path(exists=True, file_okay=False, path_type=Path))
+@click.option("--mode", type=click.Choice(["video", "png"]), default="video", show_default=True)
+@click.option("--motion-blur", is_flag=True, help="Average each frame with the previous one.")
+@click.option("--hide-progress", is_flag=True)
+def render_cmd(scene_dir: Path, mode: str, motion_blur: bool, hide_progress: bool) -> None:
+    """Render the views of an existing SCENE_DIR (re-simulated from its script.yaml).
+
+    Prints the path of each view's video or frame folder.
+
+    \b
+    $ beliefkb sim render /tmp/milk --mode png
+    /tmp/milk/view0/frames
+    ...
+    """
+    from perception.sim import build_scene
+    from perception.sim.formats.fileio import load_json
+    from perception.sim.formats.worldmap import read_calibration
+    from perception.sim.render import RenderOptions, render_view
+
+    seed = int(load_json(scene_dir / "noise.json")["seed"])
+    cams, _ = read_calibration(scene_dir / "calibration.json")
+    truth = load_json(scene_dir / "truth.json")
+    scene = build_scene(scene_dir / "script.yaml", seed=seed, views=len(cams), frames=int(truth["frames"]))
+    opt = RenderOptions(seed=seed, motion_blur=motion_blur)
+    with _progress(len(cams), "rendering views", hide_progress) as bar:
+        for v in range(len(cams)):
+            out = render_view(scene.timeline, v, scene_dir / f"view{v}", mode, opt)
+            bar.update(1)
+            click.echo(str(out))
+
+
 @sim.command("script")
 @click.option("--seed", type=int, default=0, show_default=True)
 @click.option("--frames", type=click.IntRange(1), default=2272, show_default=True)
@@ -168,7 +200,7 @@ def bench_sim(scenes: int, frames: int, views: str, json_path: Path | None) -> N
 
     res = run_detection_bench(scenes, frames, int(views))
     if json_path is not None:
-        from perception.sim.formats.io import atomic_write_text
+        from perception.sim.formats.fileio import atomic_write_text
 
         atomic_write_text(json_path, json.dumps(res, sort_keys=True) + "\n")
     click.echo(" ".join(f"{k}={v}" for k, v in sorted(res.items())))

@@ -31,6 +31,7 @@ def run_detection_bench(scenes: int, frames: int, views: int, seed: int = 0) -> 
     """
     t_script = t_scene = 0.0
     n_obj = n_pose = 0
+    cpu0 = time.process_time()
     for i in range(scenes):
         t0 = time.perf_counter()
         script = random_script(scene_seed(seed, i), frames=frames, name=f"scene_{i:02d}")
@@ -43,8 +44,10 @@ def run_detection_bench(scenes: int, frames: int, views: int, seed: int = 0) -> 
         n_pose += sum(len(t) for t in scene.poses)
         del scene
     total = t_script + t_scene
+    cpu = time.process_time() - cpu0
     vf = scenes * views * frames
-    return {"view_frames": vf, "seconds": round(total, 2), "script_seconds": round(t_script, 2),
+    return {"view_frames": vf, "seconds": round(total, 2), "cpu_seconds": round(cpu, 2),
+            "script_seconds": round(t_script, 2),
             "scene_seconds": round(t_scene, 2), "view_frames_per_s": round(vf / total, 1),
             "object_detections": n_obj, "person_detections": n_pose, "peak_rss_mb": peak_rss_mb()}
 
@@ -63,15 +66,18 @@ def run_render_bench(frames: int = 600, views: int = 4, seed: int = 0, encode_di
     script = random_script(scene_seed(seed, 0), frames=max(frames, 600), name="render_bench")
     scene = build_scene(script, seed=seed, views=views, frames=frames)
     opt = RenderOptions(seed=seed, motion_blur=motion_blur)
-    per_view = []
+    per_view: list[float] = []
+    per_view_cpu: list[float] = []
     for v in range(views):
         r = ViewRenderer(scene.timeline, v, opt)
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         for f in range(frames):
             r.frame(f)
         per_view.append(frames / (time.perf_counter() - t0))
+        per_view_cpu.append(frames / (time.process_time() - c0))
     out = {"frames_per_view": frames, "views": views, "render_fps_per_view": round(min(per_view), 1),
-           "render_fps_per_view_mean": round(sum(per_view) / views, 1)}
+           "render_fps_per_view_mean": round(sum(per_view) / views, 1),
+           "render_fps_per_cpu_second_min": round(min(per_view_cpu), 1)}
     if encode_dir is not None:
         t0 = time.perf_counter()
         for v in range(views):

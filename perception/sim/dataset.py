@@ -14,7 +14,7 @@ from pathlib import Path
 
 from perception.sim.api import Scene, build_scene
 from perception.sim.export import write_scene
-from perception.sim.formats.io import atomic_write_text, dumps
+from perception.sim.formats.fileio import atomic_write_text, dumps
 from perception.sim.randomscript import random_script
 from perception.sim.scene import paper_script
 

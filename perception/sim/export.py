@@ -27,7 +27,7 @@ from perception.calibration import Camera
 from perception.sim.api import Scene, track_id
 from perception.sim.formats.alphapose import read_alphapose, write_alphapose
 from perception.sim.formats.coco import read_coco_results, write_coco_results
-from perception.sim.formats.io import atomic_write_text, dumps
+from perception.sim.formats.fileio import atomic_write_text, dumps
 from perception.sim.formats.mot import MotRows, read_mot, write_mot_det, write_mot_gt
 from perception.sim.formats.truth import read_truth, write_truth
 from perception.sim.formats.worldmap import (

@@ -50,3 +50,12 @@ def test_bad_script_names_the_step(script_runner, tmp_path: Path):
     result = script_runner.run(["beliefkb", "sim", "scene", str(bad), "--out", str(tmp_path / "o")])
     assert result.returncode == 2
     assert "steps[0].do: found 'fly', expected one of" in result.stderr
+
+
+def test_sim_render_re_simulates_the_scene(script_runner, tmp_path: Path):
+    assert script_runner.run(["beliefkb", "sim", "scene", "fig1_sally_anne", "--views", "1", "--frames", "12",
+                              "--out", str(tmp_path)]).returncode == 0
+    result = script_runner.run(["beliefkb", "sim", "render", str(tmp_path), "--mode", "png", "--hide-progress"])
+    assert result.returncode == 0
+    assert result.stdout == f"{tmp_path / 'view0' / 'frames'}\n"
+    assert len(list((tmp_path / "view0" / "frames").glob("*.png"))) == 12

@@ -17,7 +17,13 @@ import numpy as np
 
 from kb.errors import PerceptionInputError
 from perception.sim.formats.coco import features_path, frame_of_image_id
-from perception.sim.formats.io import atomic_write_text, dumps_lines, load_json, load_npy, save_npy
+from perception.sim.formats.fileio import (
+    atomic_write_text,
+    dumps_lines,
+    load_json,
+    load_npy,
+    save_npy,
+)
 from perception.sim.tables import PoseTable, sort_by_frame
 
 log = logging.getLogger(__name__)

@@ -18,7 +18,13 @@ from typing import Any
 import numpy as np
 
 from kb.errors import PerceptionInputError
-from perception.sim.formats.io import atomic_write_text, dumps_lines, load_json, load_npy, save_npy
+from perception.sim.formats.fileio import (
+    atomic_write_text,
+    dumps_lines,
+    load_json,
+    load_npy,
+    save_npy,
+)
 from perception.sim.tables import LABELS, ObjectTable, sort_by_frame
 from perception.sim.world import COLOURS, MATERIALS
 

@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from kb.errors import PerceptionInputError
-from perception.sim.formats.io import atomic_write_text
+from perception.sim.formats.fileio import atomic_write_text
 
 log = logging.getLogger(__name__)
 

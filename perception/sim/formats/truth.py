@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 
 from kb.errors import PerceptionInputError
-from perception.sim.formats.io import atomic_write_text, dumps_lines, load_json
+from perception.sim.formats.fileio import atomic_write_text, dumps_lines, load_json
 from perception.sim.world import KINDS
 
 log = logging.getLogger(__name__)

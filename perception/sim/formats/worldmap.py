@@ -19,7 +19,7 @@ from typing import Any
 
 from kb.errors import PerceptionInputError
 from perception.calibration import Camera
-from perception.sim.formats.io import atomic_write_text, dumps, load_json
+from perception.sim.formats.fileio import atomic_write_text, dumps, load_json
 from perception.sim.world import Place, Room, World
 
 log = logging.getLogger(__name__)
