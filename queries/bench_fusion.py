@@ -166,6 +166,6 @@ def run_fusion_bench(
         "view_frames_per_s": n_views * n_frames / elapsed,
         "cpu_seconds": cpu, "view_frames_per_cpu_s": n_views * n_frames / cpu,
         "peak_rss_mb": peak_kb / 1024.0,
-        "joint_objects": len(fusion.objects), "joint_agents": len(fusion.agents),
+        "joint_objects": fusion.confirmed()[0], "joint_agents": fusion.confirmed()[1],
         "final_position_error_m_max": float(np.max(error)),
     }  # fmt: skip

@@ -64,23 +64,36 @@ def _write_json(path: str, data: dict) -> None:
 @click.option("--agents", type=click.IntRange(0), default=3, show_default=True)
 @click.option("--frames", type=click.IntRange(1), default=500, show_default=True)
 @click.option("--seed", type=int, default=0, show_default=True)
+@click.option("--source", type=click.Choice(["synthetic", "sim"]), default="synthetic", show_default=True,
+              help="synthetic: the harness's own proposals; sim: a random simulator scene "
+                   "(--objects/--agents ignored: 12-16 cups, 3 people; --views 1, 2 or 4).")  # fmt: skip
 @click.option(
     "--json", "json_path", type=click.Path(dir_okay=False), help="Write the figures here."
 )
 def bench_fusion_command(views: int, objects: int, agents: int, frames: int, seed: int,
-                         json_path: str | None) -> None:  # fmt: skip
-    """Time multi-view fusion on synthetic proposals (generation not timed).
+                         source: str, json_path: str | None) -> None:  # fmt: skip
+    """Time multi-view fusion on simulated proposals (generation not timed).
 
-    The input is the harness's own synthetic scene (queries/bench_fusion.py), not the
-    simulator's detections. Prints one summary line; --json writes all figures.
+    --source synthetic uses the harness's own scene (queries/bench_fusion.py); --source sim
+    a random scene of the simulator (perception/sim), scored against its ground truth,
+    with E_ST fitted on two other scenes (seeds S+1000, S+1001). Prints one summary line;
+    --json writes all figures.
 
     \b
     $ beliefkb bench fusion --views 1 --objects 4 --agents 1 --frames 20
     1 views x 20 frames, 4 objects, 1 agents: ... view-frames/s, peak RSS ... MiB
     """
-    from queries.bench_fusion import run_fusion_bench
+    if source == "sim":
+        from kb.fusion.config import FusionConfig
+        from queries.fusion_sim import fit_transitions, run_sim_fusion
 
-    result = run_fusion_bench(views, objects, agents, frames, seed)
+        config = FusionConfig(transition=fit_transitions([seed + 1000, seed + 1001], frames))
+        result = run_sim_fusion(seed, frames, views, config)
+        objects, agents = result["true_objects"], result["true_agents"]
+    else:
+        from queries.bench_fusion import run_fusion_bench
+
+        result = run_fusion_bench(views, objects, agents, frames, seed)
     if json_path:
         _write_json(json_path, result)
     click.echo(

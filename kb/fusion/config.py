@@ -72,6 +72,10 @@ class FusionConfig:
         Height (metres) given to a carried object.
     reach : float
         Horizontal distance (metres) within which an agent can take or hold an object.
+    birth_score : float
+        Minimum detection score of a proposal that starts a new entity.
+    confirm_hits : int
+        Frames an entity must be seen in before a miss no longer deletes it.
     take_after : int
         Frames an object must be missing where it should be visible, with an agent
         within reach, before it becomes held by that agent.
@@ -91,6 +95,8 @@ class FusionConfig:
     hand_z: float = 1.0
     reach: float = 0.8
     take_after: int = 2
+    birth_score: float = 0.5
+    confirm_hits: int = 3
     transition: np.ndarray = field(default_factory=_default_transition)
 
 

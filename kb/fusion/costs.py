@@ -34,7 +34,7 @@ from kb.fusion.energies import (
 
 log = logging.getLogger(__name__)
 
-__all__ = ["CostInputs", "agent_cost", "object_cost"]
+__all__ = ["CostInputs", "ObjectCost", "agent_cost", "object_cost"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -93,41 +93,95 @@ def agent_cost(x: CostInputs, cfg: FusionConfig):
     return cost, world, cfg.new_entity_cost + cfg.weights.detection * e_d, tolerance
 
 
-def object_cost(x: CostInputs, cfg: FusionConfig):
-    """Objects: E_{L_o} + E_ST + E_A + E_S + E_Attr + E_D + E_C. Returns as :func:`agent_cost`.
+@dataclass(frozen=True, slots=True)
+class ObjectCost:
+    """Energies of one frame's object pairs, with the state each pair implies.
 
-    The tolerance is the larger of ``gate`` and ``gate_box`` box heights, back-projected;
-    a held object may be put down up to ``reach`` farther from its holder.
+    ``cost`` (N, M) is the smaller of the two state options, ``state`` (N, M) the chosen
+    ``s_{t+1}`` (0 = free, ``j`` = held by agent ``j - 1``); ``world_free`` / ``world_held``
+    (M, 3) are each proposal's position on its support surface / at hand height.
+    """
+
+    cost: np.ndarray
+    state: np.ndarray
+    world_free: np.ndarray
+    world_held: np.ndarray
+    new: np.ndarray
+    tolerance: np.ndarray
+
+
+def _option(x: CostInputs, cfg: FusionConfig, world: np.ndarray, s_next: np.ndarray,
+            expected: np.ndarray, kappa_prev: np.ndarray, shared: EnergyTerms) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
+    """(cost, E_S) of every pair if the object is at ``world`` in state ``s_next`` (M,)."""
+    n, m = len(x.pos), len(world)
+    spatial = _finite(
+        spatial_energy(expected, x.batch.uv, lambda _uv: world)
+    )  # f applied by caller
+    terms = EnergyTerms(
+        motion=motion_energy(world, x.pos, x.holder, x.kappa, kappa_prev, cfg.tau),
+        transition=transition_energy(s_next, x.holder, cfg.transition),
+        appearance=shared.appearance, spatial=spatial, attribute=shared.attribute,
+        detection=shared.detection, classification=shared.classification,
+    )  # fmt: skip
+    return total_energy(terms, cfg.weights, (n, m)), spatial
+
+
+def _shared_terms(x: CostInputs, cfg: FusionConfig) -> EnergyTerms:
+    """The terms that do not depend on the object's state: E_A, E_Attr, E_D, E_C."""
+    b = x.batch
+    has_attr = bool(x.attr.shape[1])
+    e_c = (
+        [classification_energy(p, x.attr[:, k]) for k, p in enumerate(b.attr_prob)]
+        if has_attr
+        else []
+    )
+    return EnergyTerms(
+        appearance=_appearance(x.feat, b.feature, len(x.pos)),
+        attribute=attribute_energy(x.attr, b.attr) if has_attr else None,
+        detection=detection_energy(b.score),
+        classification=np.sum(e_c, axis=0) if e_c else None,
+    )
+
+
+def object_cost(x: CostInputs, cfg: FusionConfig) -> ObjectCost:
+    """Objects: E_{L_o} + E_ST + E_A + E_S + E_Attr + E_D + E_C, minimised over the state.
+
+    Each pair has two state options, as the paper's prior (Eq. 10) has s_{t+1} in it:
+    free, at the support surface the proposal's ray meets; or held by the agent nearest
+    the proposal (within ``reach``), at hand height ``hand_z``. E_{L_o} follows s_t (a held
+    object is expected where its holder carried it), E_ST prices s_t -> s_{t+1}.
+    Tolerance: the larger of ``gate`` and ``gate_box`` box heights back-projected, plus
+    ``reach`` for any pair involving a held state.
     """
     b = x.batch
-    n, m = len(x.pos), len(b)
+    m = len(b)
     held = x.holder > 0
     kappa_prev = np.concatenate([x.kappa_prev, x.kappa[len(x.kappa_prev) :]])
     expected = x.pos.copy()
     expected[held] += (x.kappa - kappa_prev)[x.holder[held] - 1]
-    world = x.rig.backproject_surfaces(b.uv, b.view, cfg.surfaces, cfg.object_z)
-    spatial = _finite(spatial_energy(expected, b.uv, lambda _uv: world))  # f applied once above
-    e_d = detection_energy(b.score)
-    attr = b.attr if x.attr.shape[1] else None
-    e_c = (
-        [classification_energy(p, x.attr[:, k]) for k, p in enumerate(b.attr_prob)]
-        if attr is not None
-        else []
+    world_free = x.rig.backproject_surfaces(b.uv, b.view, cfg.surfaces, cfg.object_z)
+    world_held = x.rig.backproject(b.uv, b.view, cfg.hand_z)
+    shared = _shared_terms(x, cfg)
+    cost_free, s_free = _option(
+        x, cfg, world_free, np.zeros(m, np.int64), expected, kappa_prev, shared
     )
-    terms = EnergyTerms(
-        motion=motion_energy(world, x.pos, x.holder, x.kappa, kappa_prev, cfg.tau),
-        transition=transition_energy(np.zeros(m), x.holder, cfg.transition),  # seen = free
-        appearance=_appearance(x.feat, b.feature, n),
-        spatial=spatial,
-        attribute=attribute_energy(x.attr, attr) if attr is not None else None,
-        detection=e_d,
-        classification=np.sum(e_c, axis=0) if e_c else None,
-    )
-    cost = total_energy(terms, cfg.weights, (n, m))
-    slack = _finite(
-        cfg.gate_box * b.height * x.rig.metres_per_pixel(b.uv, b.view, cfg.object_z, world)
-    )
+    if len(x.kappa):
+        reach = np.linalg.norm(world_held[:, None, :2] - x.kappa[None, :, :2], axis=2)
+        holder_next = reach.argmin(axis=1) + 1
+        near = reach.min(axis=1) <= cfg.reach
+    else:
+        holder_next, near = np.zeros(m, np.int64), np.zeros(m, dtype=bool)
+    cost_held, s_held = _option(x, cfg, world_held, holder_next, expected, kappa_prev, shared)
+    z = np.where(np.isfinite(world_free[:, 2]), world_free[:, 2], cfg.object_z)
+    slack = _finite(cfg.gate_box * b.height * x.rig.metres_per_pixel(b.uv, b.view, z, world_free))
     tolerance = np.maximum(cfg.gate, slack)
-    gate = tolerance[None, :] + np.where(held, cfg.reach, 0.0)[:, None]
-    cost[spatial > gate] = np.inf
-    return cost, world, cfg.new_entity_cost + cfg.weights.detection * e_d, tolerance
+    cost_free[s_free > (tolerance[None, :] + np.where(held, cfg.reach, 0.0)[:, None])] = np.inf
+    cost_held[(s_held > tolerance[None, :] + cfg.reach) | ~near[None, :]] = np.inf
+    take_held = cost_held < cost_free
+    return ObjectCost(
+        cost=np.where(take_held, cost_held, cost_free),
+        state=np.where(take_held, holder_next[None, :], 0),
+        world_free=world_free, world_held=world_held,
+        new=cfg.new_entity_cost + cfg.weights.detection * shared.detection,
+        tolerance=tolerance,
+    )  # fmt: skip

@@ -9,12 +9,13 @@ later views in the same frame may join an entity born from an earlier view. Matc
 coordinates through the view's calibration and averaged over views; features are
 mean-pooled over views, as in the paper.
 
-Held-by states: an object that goes missing where it should be visible (its position
-projects into a view) for ``take_after`` frames while an agent stands within ``reach``
-becomes held by that agent (``s = j``); it then travels with the agent, in and out of
-every view. A carried object is taken to be hidden in the hand: a detection matched to
-it (within ``gate + reach`` of the holder) re-identifies it where it is put down
-(``s = 0``), the state change priced by E_ST.
+Held-by states: each object pair is scored in both states (free on its support surface,
+or held by the agent nearest the proposal, at hand height), and the assignment keeps
+the cheaper, so seen objects pick up, carry and put down through E_{L_o} and E_ST.
+An object that goes missing where it should be visible (its position projects into a
+view) for ``take_after`` frames while an agent stands within ``reach`` becomes held by
+that agent (``s = j``), the paper's "vanishes at a hand" case; unseen held objects travel
+with their holder, in and out of every view, until a proposal re-identifies them.
 
 This is the fusion skeleton: no visibility reasoning beyond "projects into the image"
 (occlusion by people or containers is not modelled), no smoothing over time.
@@ -48,6 +49,8 @@ class _Entities:
         self.attr = np.zeros((0, n_attr), dtype=np.int64)
         self.holder = np.zeros(0, dtype=np.int64)
         self.missing = np.zeros(0, dtype=np.int64)
+        self.hits = np.zeros(0, dtype=np.int64)  # frames with at least one proposal
+        self.alive = np.zeros(0, dtype=bool)
 
     def __len__(self) -> int:
         return len(self.pos)
@@ -59,7 +62,13 @@ class _Entities:
         self.attr = np.concatenate([self.attr, attr.reshape(len(pos), self.attr.shape[1])])
         self.holder = np.concatenate([self.holder, np.zeros(len(pos), dtype=np.int64)])
         self.missing = np.concatenate([self.missing, np.zeros(len(pos), dtype=np.int64)])
+        self.hits = np.concatenate([self.hits, np.ones(len(pos), dtype=np.int64)])
+        self.alive = np.concatenate([self.alive, np.ones(len(pos), dtype=bool)])
         return first + np.arange(len(pos))
+
+    def prune(self, confirm_hits: int) -> None:
+        """An entity not yet seen in ``confirm_hits`` frames dies at its first miss."""
+        self.alive &= ~((self.hits < confirm_hits) & (self.missing > 0))
 
 
 @dataclass(frozen=True, slots=True)
@@ -69,7 +78,8 @@ class FusionResult:
     Attributes
     ----------
     frame, entity : numpy.ndarray
-        (R,) int64 frame and object index of each joint-track row (one per object per frame).
+        (R,) int64 frame and object index of each joint-track row (one per live object per
+        frame; an object deleted as a spurious birth has rows only while it lived).
     position : numpy.ndarray
         (R, 3) float64 world position, metres.
     holder : numpy.ndarray
@@ -77,7 +87,8 @@ class FusionResult:
     agent_frame, agent, agent_position : numpy.ndarray
         The same for agents ((Q,), (Q,), (Q, 3)).
     assigned : numpy.ndarray
-        (P, 5) int64 rows ``view, frame, kind (0 object, 1 agent), proposal, entity``.
+        (P, 5) int64 rows ``view, frame, kind (0 object, 1 agent), proposal, entity`` of
+        the proposals given to confirmed entities.
     """
 
     frame: np.ndarray
@@ -102,8 +113,8 @@ class JointFusion:
         self.cfg = config
         self.objects = _Entities(n_attr)
         self.agents = _Entities(0)
-        self._rows: list[tuple[int, np.ndarray, np.ndarray]] = []
-        self._agent_rows: list[tuple[int, np.ndarray]] = []
+        self._rows: list[tuple[int, np.ndarray, np.ndarray, np.ndarray]] = []
+        self._agent_rows: list[tuple[int, np.ndarray, np.ndarray]] = []
         self._assigned: list[np.ndarray] = []
 
     def step(self, frame: int, views: Sequence[ViewProposals]) -> None:
@@ -117,8 +128,10 @@ class JointFusion:
         seen = self._assign(frame, objects, 0, kappa_prev)
         self._carry(seen)
         self._take(seen)
-        self._rows.append((frame, self.objects.pos.copy(), self.objects.holder.copy()))
-        self._agent_rows.append((frame, self.agents.pos.copy()))
+        live = np.flatnonzero(self.objects.alive)
+        self._rows.append((frame, live, self.objects.pos[live], self.objects.holder[live]))
+        live_a = np.flatnonzero(self.agents.alive)
+        self._agent_rows.append((frame, live_a, self.agents.pos[live_a]))
 
     def _assign(
         self, frame: int, batch: ViewBatch, kind: int, kappa_prev: np.ndarray
@@ -127,18 +140,42 @@ class JointFusion:
         ents = self.agents if kind else self.objects
         inputs = CostInputs(self.rig, batch, ents.pos, ents.feat, ents.attr, ents.holder,
                             kappa_prev, self.agents.pos)  # fmt: skip
-        cost, world, new, tolerance = (agent_cost if kind else object_cost)(inputs, self.cfg)
-        visible = self.rig.visible(ents.pos).T & (ents.holder == 0)[:, None]
+        if kind:
+            cost, world, new, tolerance = agent_cost(inputs, self.cfg)
+            state = world_held = None
+        else:
+            oc = object_cost(inputs, self.cfg)
+            cost, world, new, tolerance = oc.cost, oc.world_free, oc.new, oc.tolerance
+            state, world_held = oc.state, oc.world_held
+        cost[~ents.alive] = np.inf
+        visible = self.rig.visible(ents.pos).T & ((ents.holder == 0) & ents.alive)[:, None]
         missed = np.where(visible, self.cfg.missed_cost, 0.0)
         pairs, unmatched = resolve_views(cost, batch.view, missed, new, frame=frame)
-        unmatched = unmatched[np.isfinite(world[unmatched, 0])]
+        ok = np.isfinite(world[unmatched, 0]) & (batch.score[unmatched] >= self.cfg.birth_score)
+        unmatched = unmatched[ok]
         born = self._births(ents, batch, world, unmatched, tolerance)
         ids = np.concatenate([pairs[:, 0], born])
         props = np.concatenate([pairs[:, 1], unmatched])
         rows = np.column_stack([batch.view[props], np.full(len(ids), frame), np.full(len(ids), kind),
                                 batch.index[props], ids])  # fmt: skip
         self._assigned.append(rows)
-        return self._update(ents, ids, world[props], batch.feature[props])
+        pos = world[props]
+        if state is not None and world_held is not None and len(pairs):
+            s_pair = state[pairs[:, 0], pairs[:, 1]]
+            pos[: len(pairs)] = np.where(
+                s_pair[:, None] > 0, world_held[pairs[:, 1]], pos[: len(pairs)]
+            )
+            self._states(pairs[:, 0], s_pair)
+        return self._update(ents, ids, pos, batch.feature[props])
+
+    def _states(self, ent: np.ndarray, s_pair: np.ndarray) -> None:
+        """Held-by state of each matched object: the state of its cheapest pair (any view)."""
+        holder = self.objects.holder
+        held_votes = np.zeros(len(holder), dtype=np.int64)
+        np.maximum.at(held_votes, ent, s_pair)
+        seen = np.zeros(len(holder), dtype=bool)
+        seen[ent] = True
+        holder[seen] = held_votes[seen]
 
     def _births(
         self,
@@ -154,7 +191,7 @@ class JointFusion:
         for v in np.unique(batch.view[cols]).tolist():
             sel = np.flatnonzero(batch.view[cols] == v)
             c = cols[sel]
-            earlier = np.arange(first, len(ents))
+            earlier = np.arange(first, len(ents))[ents.alive[first:]]
             dist = np.linalg.norm(ents.pos[earlier, None, :] - world[None, c, :], axis=2)
             dist[dist > tolerance[None, c]] = np.inf
             result = resolve_identities(dist, 0.0, self.cfg.new_entity_cost, view=v)
@@ -180,14 +217,15 @@ class JointFusion:
             np.add.at(pooled, ids, feat)
             ents.feat[seen] = pooled[seen] / count[seen, None]
         ents.missing = np.where(seen, 0, ents.missing + 1)
+        ents.hits += seen
+        ents.prune(self.cfg.confirm_hits)
         return seen
 
     def _carry(self, seen: np.ndarray) -> None:
-        """Held objects travel with their holder; a held object seen again was put down."""
+        """Held objects not seen this frame travel with their holder."""
         objs, agents = self.objects, self.agents
         held = objs.holder > 0
         hand = agents.pos[np.maximum(objs.holder - 1, 0)] if len(agents) else objs.pos
-        objs.holder[held & seen] = 0
         carried = held & ~seen
         objs.pos[carried, :2] = hand[carried, :2]
         objs.pos[carried, 2] = self.cfg.hand_z
@@ -195,7 +233,7 @@ class JointFusion:
     def _take(self, seen: np.ndarray) -> None:
         """A free object missing where it should be visible, next to an agent, becomes held."""
         objs, agents = self.objects, self.agents
-        cand = (objs.holder == 0) & ~seen & (objs.missing >= self.cfg.take_after)
+        cand = (objs.holder == 0) & ~seen & (objs.missing >= self.cfg.take_after) & objs.alive
         if len(agents) == 0 or not cand.any():
             return
         cand &= self.rig.visible(objs.pos).any(axis=0)
@@ -208,19 +246,38 @@ class JointFusion:
         if take.any():
             log.debug("objects %s taken by agents %s", np.flatnonzero(take), nearest[take])
 
+    def confirmed(self) -> tuple[int, int]:
+        """Numbers of objects and agents seen in at least ``confirm_hits`` frames."""
+        return (int((self.objects.hits >= self.cfg.confirm_hits).sum()),
+                int((self.agents.hits >= self.cfg.confirm_hits).sum()))  # fmt: skip
+
     def result(self) -> FusionResult:
-        """Joint tracks of every frame so far (objects born later are absent before)."""
-        frame = np.concatenate([np.full(len(p), f) for f, p, _ in self._rows] or [np.zeros(0)])
-        entity = np.concatenate([np.arange(len(p)) for _, p, _ in self._rows] or [np.zeros(0)])
-        a_frame = np.concatenate([np.full(len(p), f) for f, p in self._agent_rows] or [np.zeros(0)])
-        a_ent = np.concatenate([np.arange(len(p)) for _, p in self._agent_rows] or [np.zeros(0)])
+        """Joint tracks of every frame so far: live entities only (tentative ones included)."""
+        rows, a_rows = self._rows, self._agent_rows
+        assigned = np.concatenate(self._assigned or [np.zeros((0, 5))]).astype(np.int64)
+        kind, ent = assigned[:, 2], assigned[:, 4]
+        hits_o = (
+            self.objects.hits[np.minimum(ent, max(len(self.objects) - 1, 0))]
+            if len(self.objects)
+            else 0
+        )
+        hits_a = (
+            self.agents.hits[np.minimum(ent, max(len(self.agents) - 1, 0))]
+            if len(self.agents)
+            else 0
+        )
+        confirmed = np.where(kind == 0, hits_o, hits_a) >= self.cfg.confirm_hits
         return FusionResult(
-            frame=frame.astype(np.int64),
-            entity=entity.astype(np.int64),
-            position=np.concatenate([p for _, p, _ in self._rows] or [np.zeros((0, 3))]),
-            holder=np.concatenate([h for _, _, h in self._rows] or [np.zeros(0)]).astype(np.int64),
-            agent_frame=a_frame.astype(np.int64),
-            agent=a_ent.astype(np.int64),
-            agent_position=np.concatenate([p for _, p in self._agent_rows] or [np.zeros((0, 3))]),
-            assigned=np.concatenate(self._assigned or [np.zeros((0, 5))]).astype(np.int64),
+            frame=np.concatenate(
+                [np.full(len(i), f) for f, i, _, _ in rows] or [np.zeros(0)]
+            ).astype(np.int64),
+            entity=np.concatenate([i for _, i, _, _ in rows] or [np.zeros(0)]).astype(np.int64),
+            position=np.concatenate([p for _, _, p, _ in rows] or [np.zeros((0, 3))]),
+            holder=np.concatenate([h for _, _, _, h in rows] or [np.zeros(0)]).astype(np.int64),
+            agent_frame=np.concatenate(
+                [np.full(len(i), f) for f, i, _ in a_rows] or [np.zeros(0)]
+            ).astype(np.int64),
+            agent=np.concatenate([i for _, i, _ in a_rows] or [np.zeros(0)]).astype(np.int64),
+            agent_position=np.concatenate([p for _, _, p in a_rows] or [np.zeros((0, 3))]),
+            assigned=assigned[confirmed],
         )
