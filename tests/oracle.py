@@ -19,6 +19,7 @@ Term(name='at', args=('o', 'p'))
 
 from __future__ import annotations
 
+from collections import Counter
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 
@@ -76,6 +77,7 @@ class _World:
     scenario: Scenario
     states: list[State] = field(default_factory=list)
     steps: list[list[Judged]] = field(default_factory=list)
+    stats: Counter[str] = field(default_factory=Counter)  # how often each rule fired
 
     def room_of_place(self, place: str) -> str:
         return self.scenario.places[place].room
@@ -218,6 +220,11 @@ class OracleModel:
             self._w.states.append(nxt)
         self._cache: dict[tuple[str, ...], list[State]] = {}
 
+    @property
+    def stats(self) -> Counter[str]:
+        """How often each belief rule fired so far (over the chains computed), for coverage."""
+        return self._w.stats
+
     # ----- reality -------------------------------------------------------------------------
     def state(self, t: int) -> State:
         """The real state at time point ``t`` (a copy)."""
@@ -286,7 +293,10 @@ class OracleModel:
             if j.term.name in ("tell", "announce") and c[-1] in j.listeners:
                 speaker, fl = str(j.term.args[0]), j.term.args[-1]
                 assert isinstance(fl, Term)
-                if not self._distrust(c[-1], speaker, t) and key_of(fl) not in touched:
+                if self._distrust(c[-1], speaker, t) or key_of(fl) in touched:
+                    w.stats["claim distrusted" if key_of(fl) not in touched else "claim overruled"] += 1
+                else:
+                    w.stats["claim believed"] += 1
                     b[key_of(fl)] = fl
         rooms, sites, peeked = _observations(w, c, judged)  # 3. observation at t+1
         if rooms or sites or peeked:
@@ -375,14 +385,22 @@ def _observe(w: _World, c: tuple[str, ...], b: State, real: State,
             objs = {o for o in w.scenario.objects if w.look(o) == look}
             believed = {o for o in objs if _site(b.get(("loc", o))) == x}
             really = objs & w.real_at(real, x)
-            kept = believed if len(really) >= len(believed) else believed & really
-            plan.append((x, really, kept, believed - kept))
+            # keep: a look-alike stands there; retract: nothing that looks like it does
+            kept = believed - really if really else set()
+            dropped = set() if really else believed
+            w.stats["keep (look-alike)"] += bool(kept)
+            w.stats["retract"] += bool(dropped)
+            plan.append((x, really, kept, dropped))
     for _x, _really, _kept, dropped in plan:  # retraction everywhere before learning
         for o in dropped:
             del b[("loc", o)]
     for x, really, kept, _dropped in plan:
         cand = {o for o in really if ("loc", o) not in b}
-        if 1 <= len(cand) <= len(really) - len(kept):
+        if kept:  # the chain takes what it sees here for the look-alikes it keeps here
+            w.stats["learn blocked"] += bool(cand)
+            continue
+        if cand:
+            w.stats["learn"] += 1
             for o in cand:
                 b[("loc", o)] = Term("held" if x in w.scenario.agents else "at", (o, x))
     for r in rooms:

@@ -107,6 +107,7 @@ class StoryConfig:
     p_invalid: float = 0.12  # an event drawn without regard to its precondition
     p_double: float = 0.12  # a second event in the same step
     p_comm: float = 0.15  # weight of tell / announce among events
+    p_motif: float = 0.2  # someone leaves, others handle objects, the one who left returns
 
 
 AGENTS = ("ann", "bob", "cat", "dan")
@@ -117,7 +118,7 @@ CONTENTS = ("milk", "water", "empty")
 
 def build_story(ch: Chooser, cfg: StoryConfig = StoryConfig(), name: str = "story") -> Scenario:
     """Draw one random scenario (see the module docstring)."""
-    agents = AGENTS[: ch.integer(1, cfg.max_agents)]
+    agents = AGENTS[: 1 if ch.chance(0.1) else ch.integer(2, max(2, cfg.max_agents))]
     rooms = tuple(f"r{i}" for i in range(1, ch.integer(1, cfg.max_rooms) + 1))
     with_pos = ch.choice(("none", "all", "some"))
     places = {}
@@ -130,7 +131,8 @@ def build_story(ch: Chooser, cfg: StoryConfig = StoryConfig(), name: str = "stor
     objects = {}
     for i in range(1, ch.integer(1, cfg.max_objects) + 1):
         state = {"content": ch.choice(CONTENTS)} if ch.chance(0.6) else {}
-        objects[f"o{i}"] = ObjectSpec(dict(LOOKS[ch.integer(0, n_looks - 1)]), state)
+        look = 0 if ch.chance(0.5) else ch.integer(0, n_looks - 1)  # many look-alikes
+        objects[f"o{i}"] = ObjectSpec(dict(LOOKS[look]), state)
     init = _initial(ch, agents, rooms, tuple(places), tuple(objects))
     sc = Scenario(name, agents, rooms, places, objects, init=tuple(init))
     beliefs: dict[tuple[tuple[str, ...], tuple[str, ...]], tuple[tuple[str, ...], Term]] = {}
@@ -164,7 +166,7 @@ def _random_chain(ch: Chooser, agents: Sequence[str], max_len: int = 4) -> tuple
 
 
 def _random_fluent(ch: Chooser, sc: Scenario) -> Term:
-    kind = ch.choice(("at", "at", "held", "in", "val"))  # out(A): see notes/differential.md
+    kind = ch.choice(("at", "at", "held", "in", "out", "val"))
     obj = ch.choice(tuple(sc.objects))
     keys = tuple(sc.objects[obj].state)
     if kind == "val" and keys:
@@ -318,13 +320,79 @@ def _compatible(e1: Term, e2: Term, sc: Scenario) -> bool:
     return not _names(e1, sc) & _names(e2, sc)
 
 
+def _away_and_back(ch: Chooser, sim: _Sim) -> list[Term]:
+    """A Sally-Anne motif: someone leaves a room (plainly or into another room), others
+    handle the objects there, and the one who left comes back and looks around."""
+    sc = sim.sc
+    rooms = [r for r in sc.rooms if sum(v == r for v in sim.room.values()) >= 2]
+    if not rooms:
+        return []
+    room = ch.choice(rooms)
+    leaver = ch.choice([a for a, r in sim.room.items() if r == room])
+    others = [r for r in sc.rooms if r != room]
+    out = [Term("enter", (leaver, ch.choice(others))) if others and ch.chance(0.4)
+           else Term("exit", (leaver, room))]
+    sim.apply(out[0])
+    stayers = [a for a, r in sim.room.items() if r == room]
+    out += _substitute(ch, sim, ch.choice(stayers), room) if ch.chance(0.7) else []
+    for _ in range(ch.integer(0, 1) if len(out) > 1 else ch.integer(1, 2)):
+        actor = ch.choice(stayers)
+        ev = _valid_event(ch, sim, actor, ch.choice(("move", "move", "swap", "take", "put", "set")))
+        if ev is not None:
+            out.append(ev)
+            sim.apply(ev)
+    out.append(Term("enter", (leaver, room)))
+    sim.apply(out[-1])
+    return out
+
+
+def _substitute(ch: Chooser, sim: _Sim, actor: str, room: str) -> list[Term]:
+    """Replace an object on an open place of ``room`` by a look-alike (or swap two)."""
+    sc = sim.sc
+    places = [p for p, spec in sc.places.items() if spec.room == room]
+    shown = [o for o in sim.here(actor) if sc.places[sim.site[o]].open]
+    pairs = [(o, x) for o in shown for x in sim.here(actor) + sim.held(actor)
+             if x != o and sc.objects[x].appearance == sc.objects[o].appearance]
+    if not pairs:
+        return []
+    o, x = ch.choice(pairs)
+    if x in sim.here(actor) and ch.chance(0.5):
+        out = [Term("swap", (actor, o, x))]
+    else:
+        out = [Term("move", (actor, o, ch.choice(places))), Term("move", (actor, x, sim.site[o]))]
+    for t in out:
+        sim.apply(t)
+    return out
+
+
+def _claim_about(ch: Chooser, sc: Scenario, event: Term) -> Term | None:
+    """A tell or announce, by someone else, about the object ``event`` handles."""
+    objs = [str(x) for x in event.args if x in sc.objects]
+    speakers = [a for a in sc.agents if a != event.args[0]]
+    if not objs or not speakers or event.name == "reveal":
+        return None
+    speaker, obj = ch.choice(speakers), ch.choice(objs)
+    fl = (Term("at", (obj, ch.choice(tuple(sc.places)))) if ch.chance(0.7)
+          else Term("held", (obj, ch.choice(sc.agents))))
+    listeners = [a for a in sc.agents if a != speaker]
+    if ch.chance(0.5):
+        return Term("announce", (speaker, fl))
+    return Term("tell", (speaker, ch.choice(listeners), fl))
+
+
 def _events(ch: Chooser, cfg: StoryConfig, sc: Scenario) -> list[Event]:
-    sim, events, step = _Sim(sc), [], -1
-    for _ in range(ch.integer(0, cfg.max_events)):
+    sim, events, step, budget = _Sim(sc), [], -1, ch.integer(0, cfg.max_events)
+    while len(events) < budget:
+        if ch.chance(cfg.p_motif):
+            for t in _away_and_back(ch, sim):
+                step += 1
+                events.append(Event(step, t))
+            continue
         step += 2 if ch.chance(0.05) else 1  # now and then a step without events
         terms = [_one_event(ch, cfg, sim, sc.agents)]
         if ch.chance(cfg.p_double):
-            second = _one_event(ch, cfg, sim, sc.agents)
+            second = (_claim_about(ch, sc, terms[0]) if ch.chance(0.5) else None) or _one_event(
+                ch, cfg, sim, sc.agents)
             if _compatible(terms[0], second, sc):
                 terms.append(second)
         events.extend(Event(step, t) for t in terms)

@@ -104,7 +104,8 @@ def test_lookalike_swap_keeps_false_belief() -> None:
     assert loc(m, ("sally",), "c2", 3) == "at(c2,t2)"
     assert m.false_belief("sally", "c1", 3)
     assert loc(m, ("anne",), "c1", 3) == "at(c1,t2)"  # she did the swap
-    # [anne, sally]: the swap was not witnessed by sally; the look-around is sally's alone.
+    # [anne, sally]: sally missed the swap; the chain looks around too (sally entered and both
+    # are in r1) and keeps c1 at t1 for the same reason.
     assert loc(m, ("anne", "sally"), "c1", 3) == "at(c1,t1)"
 
 
@@ -131,7 +132,7 @@ def test_same_look_substitute_keeps_belief_about_the_wrong_object() -> None:
               events=["exit(sally,kitchen)", "take(anne,n1)", "move(anne,n2,mw)",
                       "enter(anne,office)", "enter(sally,kitchen)"])
     m = track(s)
-    # keep: a noodle is where she believes n1; new = 0, so n2 is not learned.
+    # keep: a noodle is where she believes n1, so she takes n2 for n1: n2 is not learnt.
     assert loc(m, ("sally",), "n1", 5) == "at(n1,mw)"
     assert m.false_belief("sally", "n1", 5)
     assert m.believes(("sally",), ("loc", "n2"), 5) is None
@@ -140,14 +141,19 @@ def test_same_look_substitute_keeps_belief_about_the_wrong_object() -> None:
     assert m.believes(("sally",), ("room", "anne"), 5) is None
 
 
-def test_retract_resolved_in_favour_of_reality() -> None:
+def test_a_remaining_lookalike_keeps_both_beliefs() -> None:
     # sally saw c1 and c2 on t1; one of them (c1) goes to the closed bin while she is out.
     init = ["in(sally,r1)", "in(anne,r1)", "at(c1,t1)", "at(c2,t1)"]
     m = track(cups(["exit(sally,r1)", "move(anne,c1,bin)", "enter(sally,r1)"], init=init))
     assert loc(m, ("sally",), "c1", 0) == "at(c1,t1)"
-    # |S| = 1 < |B| = 2: beliefs about B \ S = {c1} are dropped, c2 kept.
-    assert m.believes(("sally",), ("loc", "c1"), 3) is None
+    # A cup that looks like c1 stands on t1 (c2): the c1 belief is kept (semantics: keep).
+    assert loc(m, ("sally",), "c1", 3) == "at(c1,t1)"
     assert loc(m, ("sally",), "c2", 3) == "at(c2,t1)"
+    # control: both cups go to the bin, nothing red on t1: both beliefs are retracted.
+    m2 = track(cups(["exit(sally,r1)", "move(anne,c1,bin)", "move(anne,c2,bin)", "enter(sally,r1)"],
+                    init=init))
+    assert m2.believes(("sally",), ("loc", "c1"), 4) is None
+    assert m2.believes(("sally",), ("loc", "c2"), 4) is None
 
 
 def test_learn_needs_no_more_candidates_than_unexplained_objects() -> None:
@@ -155,11 +161,12 @@ def test_learn_needs_no_more_candidates_than_unexplained_objects() -> None:
     ev = ["exit(sally,r1)", "move(anne,c1,bin)", "move(anne,c2,t1)", "move(anne,c3,t1)",
           "enter(sally,r1)"]
     m = track(cups(ev, n=3, init=init))
-    # t1: B = {c1}, S = {c2, c3}: keep c1; new = 1 but cand = {c2, c3}: learn nothing.
+    # t1: c1 is kept by its look-alikes, so sally takes c2 and c3 for it: learn nothing.
     assert loc(m, ("sally",), "c1", 5) == "at(c1,t1)"
     assert m.believes(("sally",), ("loc", "c2"), 5) is None
     assert m.believes(("sally",), ("loc", "c3"), 5) is None
-    # control: only c2 comes out of the bin: B = {c1}, S = {c1, c2}, new = 1, cand = {c2}.
+    # control: c2 comes out of the bin beside c1: c1 is confirmed, nothing is taken for
+    # a missing look-alike, so c2 is learnt.
     m2 = track(cups([ev[0], "move(anne,c2,t1)", "enter(sally,r1)"], n=3, init=init))
     assert loc(m2, ("sally",), "c2", 3) == "at(c2,t1)"
     assert loc(m2, ("sally",), "c1", 3) == "at(c1,t1)"
@@ -169,7 +176,7 @@ def test_learning_two_unknown_lookalikes_at_once() -> None:
     init = ["in(sally,r2)", "in(anne,r1)", "at(c1,t1)", "at(c2,t1)"]
     m = track(cups(["enter(sally,r1)"], init=init))
     assert m.believes(("sally",), ("loc", "c1"), 0) is None  # another room at 0
-    # B = {}, S = {c1, c2}, new = 2, cand = {c1, c2}: both learned.
+    # no beliefs about either: both are learnt.
     assert loc(m, ("sally",), "c1", 1) == "at(c1,t1)"
     assert loc(m, ("sally",), "c2", 1) == "at(c2,t1)"
     assert m.believes(("sally",), term("in(anne,r1)"), 1)
