@@ -105,7 +105,7 @@ def _explain_belief(chain: str, who: str, fluent: str, time: int,
         if str(sym.arguments[0]) == chain and fluent.startswith(f"at({obj},{site})"):
             rests.append(f"at time {when} a look-alike stood at {site}, so the belief about {obj} was kept")
     missed = []
-    for sym in idx.get("xmissed", []):
+    for sym in sorted(idx.get("xmissed", []), key=lambda s: (s.arguments[4].number, str(s.arguments[3]))):
         if mine(sym):
             event, step = sym.arguments[3], sym.arguments[4].number
             away = [_away(s.arguments[3], step, idx) for s in idx.get("xmissed_by", [])

@@ -1,6 +1,6 @@
 % belief.lp -- beliefs of any order, by the Principle of Inertia.
 %
-% Defines:   bpoint/2, blast/3, bel/3, believes/3, bwhy/4, kept_lookalike/4
+% Defines:   bpoint/2, blast/3, bv/4, believes/3, bwhy/4, kept_lookalike/4, retract/3
 % Reads:     world.lp, perception.lp; communication.lp (heard/4);
 %            optional: init_believes/2 (initial beliefs), need/2 (query demand: chain, time)
 % Constants: none
@@ -9,7 +9,8 @@
 %
 % A chain C = [A1,...,Ak] only learns through events and observations that reach all of
 % its agents (docs/semantics.md). Beliefs are stored only at the chain's belief points
-% (time 0 and the time points right after it received information), bel(C,F,T);
+% (time 0 and the time points right after it received information) as bv(C,Key,Value,T),
+% every location and room key with a value, `unknown` until learnt;
 % between two points they are unchanged, and blast/3 finds the point in force.
 
 #defined need/2.
@@ -25,64 +26,88 @@ blast(C,T+1,L) :- blast(C,T,L), time(T+1), not bpoint(C,T+1).
 bprev(C,T,L) :- bpoint(C,T), T > 0, blast(C,T-1,L).
 
 % --- stage 0: initial beliefs ---------------------------------------------------
-% Object state is common knowledge at the start, unless the scenario says otherwise.
+% Every location and room key has a believed value, `unknown` until something is learnt;
+% object state is common knowledge at the start, unless the scenario says otherwise.
 init_key(C,K) :- init_believes(C,F), key(F,K).
-mid(C,val(O,K,V),0) :- chain(C), init(val(O,K,V)), not init_key(C,val(O,K)).
-mid(C,F,0) :- init_believes(C,F).
+init_mid(C,K,F) :- init_believes(C,F), key(F,K).
+init_mid(C,val(O,K),val(O,K,V)) :- chain(C), init(val(O,K,V)), not init_key(C,val(O,K)).
+init_mid(C,loc(O),unknown) :- chain(C), object(O), not init_key(C,loc(O)).
+init_mid(C,room(A),unknown) :- chain(C), agent(A), not init_key(C,room(A)).
+bv(C,K,V,0) :- init_mid(C,K,V), not observing(C,0).
 
 % --- stage 1: effects of events seen by every agent of the chain ----------------
 bsee(C,F,T+1,saw(E,T)) :- all_witness(C,E,T), effect(E,F,T).
-bclear(C,room(A),T+1) :- sees_leave(C,A,T), not sees_key(C,room(A),T+1).
 sees_key(C,K,T) :- bsee(C,F,T,_), key(F,K).
+bclear(C,room(A),T+1) :- sees_leave(C,A,T), not sees_key(C,room(A),T+1).
 % --- stage 2: what the chain's last agent was told, unless something was seen ----
 bhear(C,F,T+1,Why) :- heard(C,F,T,Why), key(F,K), not sees_key(C,K,T+1).
 bnew(C,F,T,Why) :- bsee(C,F,T,Why).
 bnew(C,F,T,Why) :- bhear(C,F,T,Why).
 touched(C,K,T) :- bnew(C,F,T,_), key(F,K).
 touched(C,K,T) :- bclear(C,K,T).
-% Mid beliefs: the new ones, and the carried ones whose key nothing touched.
-mid(C,F,T) :- bnew(C,F,T,_).
-mid(C,F,T) :- bprev(C,T,L), bel(C,F,L), key(F,K), not touched(C,K,T).
+% Mid beliefs (before observation): the new values, and the carried ones of keys
+% nothing touched. Where the chain observes nothing, they are its beliefs (bv/4) at once.
+pre(C,K,F,T) :- bnew(C,F,T,_), key(F,K).
+pre(C,K,unknown,T) :- bclear(C,K,T).
+pre(C,K,V,T) :- bprev(C,T,L), bv(C,K,V,L), not touched(C,K,T).
+mid(C,K,V,T) :- pre(C,K,V,T), observing(C,T).
+mid(C,K,V,0) :- init_mid(C,K,V).
 
 % --- stage 3: observation against the real state --------------------------------
-% B = objects of look class L believed at site X; S = those really there.
-bat(C,X,O,T) :- obs_site(C,X,T), mid(C,at(O,X),T).
-bat(C,X,O,T) :- obs_site(C,X,T), mid(C,held(O,X),T).
-group(C,X,L,T) :- bat(C,X,O,T), look(O,L).
-group(C,X,L,T) :- obs_site(C,X,T), content(X,O,T), look(O,L).
-nb(C,X,L,T,N) :- group(C,X,L,T), N = #count{ O : bat(C,X,O,T), look(O,L) }.
-ns(C,X,L,T,N) :- group(C,X,L,T), N = #count{ O : content(X,O,T), look(O,L) }.
-% Retract: fewer look-alikes seen than believed; those not really there are dropped.
-retract(C,O,T) :- bat(C,X,O,T), look(O,L), nb(C,X,L,T,NB), ns(C,X,L,T,NS), NS < NB,
-                  not content(X,O,T).
-% A look-alike stands where the chain believes its object: the belief is kept.
-kept_lookalike(C,O,X,T) :- bat(C,X,O,T), not content(X,O,T), not retract(C,O,T).
-% Learn: seen objects the chain has no location belief about, if no more of them than
-% the seen objects its beliefs leave unexplained.
-located(C,O,T) :- mid(C,F,T), key(F,loc(O)), not retract(C,O,T).
-cand(C,X,O,T) :- obs_site(C,X,T), content(X,O,T), not located(C,O,T).
-nkept(C,X,L,T,N) :- group(C,X,L,T), N = #count{ O : bat(C,X,O,T), look(O,L), not retract(C,O,T) }.
-ncand(C,X,L,T,N) :- group(C,X,L,T), N = #count{ O : cand(C,X,O,T), look(O,L) }.
-learn(C,X,O,T) :- cand(C,X,O,T), look(O,L), ncand(C,X,L,T,NC), ns(C,X,L,T,NS),
-                  nkept(C,X,L,T,NK), NC <= NS - NK.
-seen(C,at(O,X),T,observed(X,T)) :- learn(C,X,O,T), place(X).
-seen(C,held(O,X),T,observed(X,T)) :- learn(C,X,O,T), agent(X).
-% Room presence: who is in the observed room, and who is not where believed.
-seen(C,in(B,R),T,observed(R,T)) :- obs_room(C,R,T), room_of(B,R,T).
-gone(C,room(B),T) :- obs_room(C,R,T), mid(C,in(B,R),T), not room_of(B,R,T).
-% A peeked object's state.
-seen(C,val(O,K,V),T,peeked(O,T)) :- obs_vals(C,O,T), holds(val(O,K,V),T).
-overruled(C,K,T) :- seen(C,F,T,_), key(F,K).
-overruled(C,loc(O),T) :- retract(C,O,T).
-overruled(C,K,T) :- gone(C,K,T).
+% Every condition below is positive in the beliefs (negation only of facts about the
+% world), so the grounder computes beliefs outright, point after point.
+site_fluent(at(O,P),O,P) :- key(at(O,P),_).
+site_fluent(held(O,A),O,A) :- key(held(O,A),_).
+% A location belief whose site the chain now looks at.
+looks_at(C,O,X,T) :- obs_site(C,X,T), mid(C,loc(O),F,T), site_fluent(F,O,X).
+% Confirmed: the object is there. Kept: a look-alike stands there instead (people see
+% appearance, not identity). Retracted: nothing that looks like it is there.
+alike_at(X,O,T) :- looked_at(X,T), content(X,Y,T), lookalike(O,Y), object(O).
+confirmed(C,O,T) :- looks_at(C,O,X,T), content(X,O,T).
+kept_lookalike(C,O,X,T) :- looks_at(C,O,X,T), not content(X,O,T), alike_at(X,O,T).
+retract(C,O,T) :- looks_at(C,O,X,T), not alike_at(X,O,T).
+% Free: no location belief (unknown, or just retracted). A free object seen at Y is
+% learnt there unless the chain keeps a look-alike at Y that is not there (it takes the
+% seen object for that one).
+free(C,O,T) :- observing(C,T), mid(C,loc(O),unknown,T).
+free(C,O,T) :- retract(C,O,T).
+seen_at(C,O,Y,T) :- obs_site(C,Y,T), content(Y,O,T).
+takes_for(C,O,Y,T) :- free(C,O,T), seen_at(C,O,Y,T), kept_lookalike(C,O2,Y,T), lookalike(O,O2).
+not_taken(C,O,O2,Y,T) :- free(C,O,T), seen_at(C,O,Y,T), lookalike(O,O2), O2 != O,
+                         mid(C,loc(O2),F,T), not site_fluent(F,O2,Y).
+not_taken(C,O,O2,Y,T) :- free(C,O,T), seen_at(C,O,Y,T), lookalike(O,O2), O2 != O, content(Y,O2,T).
+learnt(C,O,F,Y,T) :- free(C,O,T), seen_at(C,O,Y,T), site_fluent(F,O,Y),
+                     not_taken(C,O,O2,Y,T) : lookalike(O,O2), O2 != O.
+unseen(C,O,T) :- free(C,O,T), not seen_obj(C,O,T).
+seen_obj(C,O,T) :- seen_at(C,O,_,T).
 
-% --- beliefs at each point -------------------------------------------------------
-bel(C,F,T) :- mid(C,F,T), key(F,K), not overruled(C,K,T).
-bel(C,F,T) :- seen(C,F,T,_).
-% Why a belief is held from this point: what was seen, heard or observed.
-bwhy(C,F,T,Why) :- seen(C,F,T,Why), not mid(C,F,T).
-bwhy(C,F,T,Why) :- bnew(C,F,T,Why), bel(C,F,T).
-bwhy(C,F,0,initial) :- mid(C,F,0), bel(C,F,0).
+% --- beliefs at each point: bv(C,Key,Value,T), Value a fluent or unknown ------------
+bv(C,K,V,T) :- pre(C,K,V,T), not observing(C,T).
+% Locations, when observing.
+bv(C,loc(O),F,T) :- confirmed(C,O,T), mid(C,loc(O),F,T).
+bv(C,loc(O),F,T) :- kept_lookalike(C,O,_,T), mid(C,loc(O),F,T).
+bv(C,loc(O),F,T) :- observing(C,T), mid(C,loc(O),F,T), site_fluent(F,O,X), not obs_site(C,X,T).
+bv(C,loc(O),F,T) :- learnt(C,O,F,_,T).
+bv(C,loc(O),unknown,T) :- unseen(C,O,T).
+bv(C,loc(O),unknown,T) :- free(C,O,T), takes_for(C,O,_,T).
+% Room presence, when observing: who is in the looked-at room, and who is not where believed.
+looked_room_value(C,in(B,R),T) :- obs_room(C,R,T), agent(B).
+seen_in(C,B,R,T) :- obs_room(C,R,T), room_of(B,R,T).
+bv(C,room(B),in(B,R),T) :- seen_in(C,B,R,T).
+bv(C,room(B),unknown,T) :- mid(C,room(B),in(B,R),T), obs_room(C,R,T), not room_of(B,R,T).
+bv(C,room(B),V,T) :- observing(C,T), mid(C,room(B),V,T), not seen_in(C,B,_,T),
+                     not looked_room_value(C,V,T).
+% State, when observing: a peeked object's values replace the believed ones.
+peeked_key(C,val(O,K),T) :- obs_vals(C,O,T), holds(val(O,K,_),T).
+bv(C,val(O,K),F,T) :- observing(C,T), mid(C,val(O,K),F,T), not peeked_key(C,val(O,K),T).
+bv(C,val(O,K),val(O,K,V),T) :- obs_vals(C,O,T), holds(val(O,K,V),T).
+
+% --- why each belief is held from its point -----------------------------------------
+bwhy(C,F,T,Why) :- bnew(C,F,T,Why), bv(C,_,F,T).
+bwhy(C,F,T,observed(Y,T)) :- learnt(C,_,F,Y,T).
+bwhy(C,in(B,R),T,observed(R,T)) :- seen_in(C,B,R,T), not mid(C,room(B),in(B,R),T).
+bwhy(C,val(O,K,V),T,peeked(O,T)) :- obs_vals(C,O,T), holds(val(O,K,V),T), not mid(C,val(O,K),val(O,K,V),T).
+bwhy(C,F,0,initial) :- init_mid(C,_,F), bv(C,_,F,0), F != unknown.
 
 % --- beliefs at the times queries ask about ---------------------------------------
-believes(C,F,T) :- need(C,T), blast(C,T,L), bel(C,F,L).
+believes(C,F,T) :- need(C,T), blast(C,T,L), bv(C,_,F,L), F != unknown.

@@ -58,21 +58,26 @@ off_place_here(A,O,T) :- asks(A,O,T), holds(held(O,_),T).
 % Within reach: at a place in A's room, or in A's hands.
 within_reach(A,O,T) :- on_place_here(A,O,T).
 within_reach(A,O,T) :- asks(A,O,T), holds(held(O,A),T).
-out_of_reach(A,O,T) :- off_place_here(A,O,T), not holds(held(O,A),T).
+not_held_by(A,O,T) :- asks(A,O,T), holds(at(O,_),T).
+not_held_by(A,O,T) :- asks(A,O,T), holds(held(O,B),T), B != A.
+out_of_reach(A,O,T) :- off_place_here(A,O,T), not_held_by(A,O,T).
 % A place in A's room, or provably not.
 place_here(A,P,T) :- asks_place(A,P,T), holds(in(A,R),T), in_room(P,R).
 place_elsewhere(A,P,T) :- asks_place(A,P,T), holds(out(A),T).
 place_elsewhere(A,P,T) :- asks_place(A,P,T), holds(in(A,R),T), not in_room(P,R).
 
 % --- preconditions: ok/2 and failed/3 are complementary for every event --------
-ok(enter(A,R),T) :- happens(enter(A,R),T), not holds(in(A,R),T).
+ok(enter(A,R),T) :- happens(enter(A,R),T), holds(out(A),T).
+ok(enter(A,R),T) :- happens(enter(A,R),T), holds(in(A,R0),T), R0 != R.
 failed(enter(A,R),T,already_in(A,R)) :- happens(enter(A,R),T), holds(in(A,R),T).
 ok(exit(A,R),T) :- happens(exit(A,R),T), holds(in(A,R),T).
-failed(exit(A,R),T,not_in(A,R)) :- happens(exit(A,R),T), not holds(in(A,R),T).
+failed(exit(A,R),T,not_in(A,R)) :- happens(exit(A,R),T), holds(out(A),T).
+failed(exit(A,R),T,not_in(A,R)) :- happens(exit(A,R),T), holds(in(A,R0),T), R0 != R.
 ok(take(A,O),T) :- happens(take(A,O),T), on_place_here(A,O,T).
 failed(take(A,O),T,out_of_reach(O)) :- happens(take(A,O),T), off_place_here(A,O,T).
 ok(put(A,O,P),T) :- happens(put(A,O,P),T), holds(held(O,A),T), place_here(A,P,T).
-failed(put(A,O,P),T,not_holding(O)) :- happens(put(A,O,P),T), not holds(held(O,A),T).
+failed(put(A,O,P),T,not_holding(O)) :- happens(put(A,O,P),T), holds(at(O,_),T).
+failed(put(A,O,P),T,not_holding(O)) :- happens(put(A,O,P),T), holds(held(O,B),T), B != A.
 failed(put(A,O,P),T,place_elsewhere(P)) :- happens(put(A,O,P),T), place_elsewhere(A,P,T).
 ok(move(A,O,P),T) :- happens(move(A,O,P),T), within_reach(A,O,T), place_here(A,P,T).
 failed(move(A,O,P),T,out_of_reach(O)) :- happens(move(A,O,P),T), out_of_reach(A,O,T).
