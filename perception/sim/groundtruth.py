@@ -124,16 +124,16 @@ def _person_blocked(tl: Timeline, c: np.ndarray, pts: np.ndarray, cand: np.ndarr
     # conservative cull: the ray to the sample centroid must pass within radius + spread
     centre = pts.mean(axis=1)  # (N, 3)
     spread = np.sqrt(np.max(np.sum((pts - centre[:, None]) ** 2, -1), axis=1))  # (N,)
-    body = tl.body[cand[n_i, 0], cand[n_i, 1]].astype(np.float64)
-    near = segment_capsule_blocked(c, centre[n_i], body[np.arange(len(n_i)), _CAP_A[c_i]],
-                                   body[np.arange(len(n_i)), _CAP_B[c_i]], _CAP_R[c_i] + spread[n_i] + 1e-3)
-    n_i, c_i = n_i[near], c_i[near]
+    t_i, a_i = cand[n_i, 0], cand[n_i, 1]
+    a = tl.body[t_i, a_i, _CAP_A[c_i]]  # (M, 3) float32
+    b = tl.body[t_i, a_i, _CAP_B[c_i]]
+    near = segment_capsule_blocked(c, centre[n_i], a, b, _CAP_R[c_i] + spread[n_i] + 1e-3)
+    n_i, c_i, a, b = n_i[near], c_i[near], a[near], b[near]
     if len(n_i) == 0:
         return out
-    body = tl.body[cand[n_i, 0], cand[n_i, 1]].astype(np.float64)  # (M, 20, 3)
-    a = body[np.arange(len(n_i)), _CAP_A[c_i]][:, None]  # (M, 1, 3)
-    b = body[np.arange(len(n_i)), _CAP_B[c_i]][:, None]
-    bl = segment_capsule_blocked(c, pts[n_i], a, b, _CAP_R[c_i][:, None])
+    # float32 is ample for metre-scale rays and halves the memory traffic
+    bl = segment_capsule_blocked(c.astype(np.float32), pts[n_i].astype(np.float32), a[:, None], b[:, None],
+                                 _CAP_R[c_i][:, None].astype(np.float32))
     np.logical_or.at(out, n_i, bl)
     return out
 

@@ -9,6 +9,7 @@ in metres.
 
 from __future__ import annotations
 
+import functools
 import heapq
 import logging
 
@@ -56,22 +57,37 @@ def _segment_hits(p: np.ndarray, q: np.ndarray, rect: tuple[float, float, float,
     return t1 - t0 > 1e-9
 
 
-def room_path(world: World, room: str, p: tuple[float, float], q: tuple[float, float]) -> list[tuple[float, float]]:
-    """Shortest obstacle-free waypoints from p to q inside one room (q included, p not)."""
-    obst = _obstacles(world, room)
-    r = world.room(room)
-    a, b = np.asarray(p, float), np.asarray(q, float)
-    nodes = [a, b]
+@functools.lru_cache(maxsize=64)
+def _corner_graph(obst: tuple[tuple[float, float, float, float], ...],
+                  rect: tuple[float, float, float, float]) -> tuple[np.ndarray, np.ndarray]:
+    """Usable obstacle corners (C, 2) of a room and their pairwise free-segment matrix (C, C)."""
+    corners = []
     for x0, y0, x1, y1 in obst:
         for c in ((x0, y0), (x1, y0), (x1, y1), (x0, y1)):
-            inside = r.x0 + WALL_MARGIN <= c[0] <= r.x1 - WALL_MARGIN and r.y0 + WALL_MARGIN <= c[1] <= r.y1 - WALL_MARGIN
+            inside = rect[0] + WALL_MARGIN <= c[0] <= rect[2] - WALL_MARGIN and rect[1] + WALL_MARGIN <= c[1] <= rect[3] - WALL_MARGIN
             if inside and not any(_strictly_inside(c, o) for o in obst):
-                nodes.append(np.asarray(c, float))
+                corners.append(c)
+    pts = np.asarray(corners, float).reshape(-1, 2)
+    free = np.array([[i != j and not any(_segment_hits(pts[i], pts[j], o) for o in obst) for j in range(len(pts))]
+                     for i in range(len(pts))], dtype=bool).reshape(len(pts), len(pts))
+    return pts, free
+
+
+def room_path(world: World, room: str, p: tuple[float, float], q: tuple[float, float]) -> list[tuple[float, float]]:
+    """Shortest obstacle-free waypoints from p to q inside one room (q included, p not)."""
+    obst = tuple(_obstacles(world, room))
+    a, b = np.asarray(p, float), np.asarray(q, float)
+    if not any(_segment_hits(a, b, o) for o in obst):
+        return [(float(b[0]), float(b[1]))]
+    r = world.room(room)
+    corners, corner_free = _corner_graph(obst, (r.x0, r.y0, r.x1, r.y1))
+    nodes = [a, b, *corners]
     n = len(nodes)
-
-    def free(i: int, j: int) -> bool:
-        return not any(_segment_hits(nodes[i], nodes[j], o) for o in obst)
-
+    free = np.zeros((n, n), dtype=bool)
+    free[2:, 2:] = corner_free
+    for i in (0, 1):
+        for j in range(2, n):
+            free[i, j] = free[j, i] = not any(_segment_hits(nodes[i], nodes[j], o) for o in obst)
     dist = [np.inf] * n
     prev = [-1] * n
     dist[0] = 0.0
@@ -80,15 +96,14 @@ def room_path(world: World, room: str, p: tuple[float, float], q: tuple[float, f
         d, i = heapq.heappop(heap)
         if d > dist[i] or i == 1:
             continue
-        for j in range(n):
-            if j != i and free(i, j):
-                nd = d + float(np.linalg.norm(nodes[i] - nodes[j]))
-                if nd < dist[j] - 1e-12:
-                    dist[j], prev[j] = nd, i
-                    heapq.heappush(heap, (nd, j))
+        for j in np.flatnonzero(free[i]):
+            nd = d + float(np.linalg.norm(nodes[i] - nodes[j]))
+            if nd < dist[j] - 1e-12:
+                dist[j], prev[j] = nd, i
+                heapq.heappush(heap, (nd, int(j)))
     if not np.isfinite(dist[1]):
         log.debug("no obstacle-free path in %s from %s to %s; walking straight", room, p, q)
-        return [tuple(map(float, b))]
+        return [(float(b[0]), float(b[1]))]
     out, k = [], 1
     while k != 0:
         out.append((float(nodes[k][0]), float(nodes[k][1])))
