@@ -35,10 +35,17 @@ class BackgroundParams:
 
 
 class BackgroundModel:
-    """Reference Lab image at ``params.scale`` and the foreground test against it."""
+    """Reference Lab image at ``params.scale`` and the foreground test against it.
 
-    def __init__(self, reference_bgr: np.ndarray, params: BackgroundParams | None = None) -> None:
+    ``is_plate`` says the reference is an empty-scene frame (no people, no
+    objects), which lets the detector reject cup candidates that the empty scene
+    already shows; a median of video frames keeps resting cups, so it is not a plate.
+    """
+
+    def __init__(self, reference_bgr: np.ndarray, params: BackgroundParams | None = None,
+                 is_plate: bool = False) -> None:
         self.params = params or BackgroundParams()
+        self.is_plate = is_plate  # an empty-scene frame: no cups in it either
         self.full_shape = reference_bgr.shape[:2]
         small = self._shrink(reference_bgr)
         self.lab = cv2.cvtColor(small, cv2.COLOR_BGR2Lab)

@@ -31,8 +31,10 @@ from perception.detect.colour import (
     colour_masks,
     colour_probabilities,
     hsv_histogram,
+    weak_mask,
 )
 from perception.detect.material import MaterialModel
+from perception.detect.people import silhouette_keypoints, split_people
 from perception.onnx.nms import nms
 from perception.records import Detection, Pose
 
@@ -47,8 +49,16 @@ class BuiltinParams:
 
     colour: ColourParams = field(default_factory=ColourParams)
     background: BackgroundParams = field(default_factory=BackgroundParams)
-    cup_area: tuple[float, float] = (12.0, 3000.0)
-    cup_aspect: tuple[float, float] = (0.4, 3.5)
+    cup_area: tuple[float, float] = (30.0, 1200.0)
+    cup_aspect: tuple[float, float] = (0.9, 2.5)
+    contain: float = 0.4
+    colour_agree: bool = True
+    hand_radius: float = 0.25
+    plate_fg: float = 0.3
+    head_zone: float = 0.22
+    seed_area: int = 8
+    seed_fill: float = 0.3
+    grow_max: float = 2.5
     min_contrast: float = 12.0
     cup_nms_iou: float = 0.3
     person_area: float = 1200.0
@@ -73,6 +83,26 @@ class _Candidate:
     feature: np.ndarray
 
 
+def _drop_contained(cups: list[_Candidate], share: float) -> list[_Candidate]:
+    """Drop candidates (given best first) lying more than ``share`` inside a better one padded by 25%.
+
+    Handles, ribs and rim shadows of a cup make small candidates beside or inside it.
+    """
+    kept: list[_Candidate] = []
+    for c in cups:
+        x, y, w, h = c.box
+        for k in kept:
+            kx, ky, kw, kh = k.box
+            px, py = 0.25 * kw, 0.25 * kh
+            iw = min(x + w, kx + kw + px) - max(x, kx - px)
+            ih = min(y + h, ky + kh + py) - max(y, ky - py)
+            if iw > 0 and ih > 0 and iw * ih > share * w * h:
+                break
+        else:
+            kept.append(c)
+    return kept
+
+
 class BuiltinDetector:
     """Detector for one view; ``background`` is needed for people (cups work without it)."""
 
@@ -85,15 +115,13 @@ class BuiltinDetector:
     def detect(self, image: np.ndarray, view: int = 0, frame: int = 0) -> FrameResult:
         """Cups and people in one (H, W, 3) uint8 BGR frame."""
         hsv = cv2.cvtColor(image, cv2.COLOR_BGR2HSV)
-        cups = self._cups(image, hsv)
+        fg = self.background.foreground(image) if self.background is not None else None
+        people = self._people(fg, hsv, view, frame) if fg is not None else []
+        cups = [c for c in self._cups(image, hsv) if self._plausible_cup(c, people, fg)]
         detections = [Detection(view, frame, tuple(map(float, c.box)), c.score, "cup",
                                 {"colour": c.colour, "material": c.material}, c.feature) for c in cups]
-        poses: list[Pose] = []
-        if self.background is not None:
-            for det, pose in self._people(image, hsv, view, frame):
-                detections.append(det)
-                poses.append(pose)
-        return FrameResult(tuple(detections), tuple(poses))
+        detections += [d for d, _ in people]
+        return FrameResult(tuple(detections), tuple(p for _, p in people))
 
     def _cups(self, image: np.ndarray, hsv: np.ndarray) -> list[_Candidate]:
         p = self.params
@@ -111,7 +139,7 @@ class BuiltinDetector:
             return []
         boxes = np.array([[c.box[0], c.box[1], c.box[0] + c.box[2], c.box[1] + c.box[3]] for c in found], np.float32)
         keep = nms(boxes, np.array([c.score for c in found], np.float32), p.cup_nms_iou)
-        return [found[i] for i in keep]
+        return _drop_contained([found[i] for i in keep], p.contain)
 
     def _describe_cup(self, image: np.ndarray, hsv: np.ndarray, mask: np.ndarray, contour: np.ndarray,
                       box: tuple[int, int, int, int], name: str) -> _Candidate | None:
@@ -126,9 +154,17 @@ class BuiltinDetector:
         x1, y1 = min(image.shape[1], x + w + pad), min(image.shape[0], y + h + pad)
         blob = np.zeros((y1 - y0, x1 - x0), np.uint8)
         cv2.drawContours(blob, [contour], -1, 255, -1, offset=(-x0, -y0))
-        area = cv2.countNonZero(blob & mask[y0:y1, x0:x1])
-        if not self.params.cup_area[0] <= area <= self.params.cup_area[1]:
+        seed_area = cv2.countNonZero(blob & mask[y0:y1, x0:x1])
+        if seed_area < self.params.seed_area or seed_area < self.params.seed_fill * w * h:
+            return None  # specks and thin lines (edges, outlines) are no cups
+        hsv_roi = hsv[y0:y1, x0:x1]
+        blob = self._grow(blob, hsv_roi, name, seed_area)
+        bx, by, w, h = cv2.boundingRect(blob)
+        area = cv2.countNonZero(blob)
+        p = self.params
+        if not (p.cup_area[0] <= area <= p.cup_area[1] and p.cup_aspect[0] <= h / w <= p.cup_aspect[1]):
             return None
+        box = (x0 + bx, y0 + by, w, h)
         lab = cv2.cvtColor(image[y0:y1, x0:x1], cv2.COLOR_BGR2Lab)
         inside, ring = lab[blob > 0], lab[blob == 0]
         if len(ring) == 0:
@@ -137,17 +173,50 @@ class BuiltinDetector:
         if contrast < self.params.min_contrast:
             return None
         colour = colour_probabilities(inside, self.params.colour.sigma)
+        if self.params.colour_agree and max(colour, key=colour.get) != name:
+            return None  # the pixels as a whole are closer to another colour (shadows, dark clothes)
         score = float(np.clip(0.25 + 0.45 * colour[name] + 0.3 * min(1.0, contrast / 40.0), 0.0, 1.0))
-        hsv_roi = hsv[y0:y1, x0:x1]
         material = self.material.probabilities(hsv_roi, blob)
         return _Candidate(box, score, colour, material, hsv_histogram(hsv_roi, blob, self.params.hist_bins))
 
-    def _people(self, image: np.ndarray, hsv: np.ndarray, view: int, frame: int) -> list[tuple[Detection, Pose]]:
-        from perception.detect.people import silhouette_keypoints
+    def _grow(self, seed: np.ndarray, hsv_roi: np.ndarray, name: str, seed_area: int) -> np.ndarray:
+        """Hysteresis: the seed plus weak-colour pixels connected to it, unless that is > ``grow_max`` x the seed."""
+        weak = weak_mask(hsv_roi, name, self.params.colour) | seed
+        _, labels = cv2.connectedComponents(weak, connectivity=8)
+        touched = np.unique(labels[seed > 0])
+        grown = np.isin(labels, touched[touched > 0]).astype(np.uint8) * 255
+        return seed if cv2.countNonZero(grown) > self.params.grow_max * seed_area else grown
 
+    def _plausible_cup(self, cup: _Candidate, people: list[tuple[Detection, Pose]], fg: np.ndarray | None) -> bool:
+        """Context tests of a cup candidate against the people and the background.
+
+        Inside a person's box a cup must be near a wrist (a held cup; hair, dark or
+        grey clothes are not cups), and never in the head zone. Against an empty-room
+        plate (``BackgroundModel.is_plate``) at least ``plate_fg`` of the box must be
+        foreground: what the empty room already shows is furniture.
+        """
+        p = self.params
+        x, y, w, h = cup.box
+        cx, cy = x + w / 2.0, y + h / 2.0
+        for det, pose in people:
+            px, py, pw, ph = det.box
+            if not (px <= cx <= px + pw and py <= cy <= py + ph):
+                continue
+            if cy <= py + p.head_zone * ph:
+                return False
+            wrists = pose.keypoints[[9, 10], :2]
+            if np.hypot(wrists[:, 0] - cx, wrists[:, 1] - cy).min() > p.hand_radius * ph:
+                return False
+        if fg is not None and self.background is not None and self.background.is_plate:
+            s = self.background.params.scale
+            roi = fg[int(y * s):int((y + h) * s) + 1, int(x * s):int((x + w) * s) + 1]
+            if roi.size and cv2.countNonZero(roi) < p.plate_fg * roi.size:
+                return False
+        return True
+
+    def _people(self, mask: np.ndarray, hsv: np.ndarray, view: int, frame: int) -> list[tuple[Detection, Pose]]:
         assert self.background is not None  # checked by the caller
         p, s = self.params, self.background.params.scale
-        mask = self.background.foreground(image)
         contours, _ = cv2.findContours(mask, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
         out = []
         for contour in contours:
@@ -157,14 +226,29 @@ class BuiltinDetector:
             blob = np.zeros((h, w), np.uint8)
             cv2.drawContours(blob, [contour], -1, 255, -1, offset=(-x, -y))
             blob &= mask[y:y + h, x:x + w]
-            area = cv2.countNonZero(blob)
-            if area < p.person_area * s * s:
-                continue
-            box = (x / s, y / s, w / s, h / s)
-            score = float(np.clip(0.5 + 0.5 * area / (w * h), 0.0, 1.0))
-            x0, y0, x1, y1 = (round(v) for v in (box[0], box[1], box[0] + box[2], box[1] + box[3]))
-            full = cv2.resize(blob, (x1 - x0, y1 - y0), interpolation=cv2.INTER_NEAREST)
-            feature = hsv_histogram(hsv[y0:y1, x0:x1], full, p.hist_bins)
-            det = Detection(view, frame, box, score, "person", {}, feature)
-            out.append((det, Pose(view, frame, box, score, silhouette_keypoints(blob, box), feature)))
+            for c0, c1 in split_people(blob):
+                person = self._person(blob[:, c0:c1], (x + c0, y), hsv, view, frame)
+                if person is not None:
+                    out.append(person)
         return out
+
+    def _person(self, blob: np.ndarray, origin: tuple[int, int], hsv: np.ndarray, view: int,
+                frame: int) -> tuple[Detection, Pose] | None:
+        """Detection and silhouette pose of one person's part of a blob (background scale)."""
+        p, s = self.params, self.background.params.scale  # type: ignore[union-attr]
+        rows = np.flatnonzero(blob.any(axis=1))
+        cols = np.flatnonzero(blob.any(axis=0))
+        if len(rows) == 0:
+            return None
+        blob = blob[rows[0]:rows[-1] + 1, cols[0]:cols[-1] + 1]
+        h, w = blob.shape
+        area = cv2.countNonZero(blob)
+        if area < p.person_area * s * s or h < p.person_height * s:
+            return None
+        box = ((origin[0] + cols[0]) / s, (origin[1] + rows[0]) / s, w / s, h / s)
+        score = float(np.clip(0.5 + 0.5 * area / (w * h), 0.0, 1.0))
+        x0, y0, x1, y1 = (round(v) for v in (box[0], box[1], box[0] + box[2], box[1] + box[3]))
+        full = cv2.resize(blob, (x1 - x0, y1 - y0), interpolation=cv2.INTER_NEAREST)
+        feature = hsv_histogram(hsv[y0:y1, x0:x1], full, p.hist_bins)
+        det = Detection(view, frame, box, score, "person", {}, feature)
+        return det, Pose(view, frame, box, score, silhouette_keypoints(blob, box), feature)

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["silhouette_keypoints"]
+__all__ = ["silhouette_keypoints", "split_people"]
 
 # (keypoint index, x offset in heights from the torso axis (+ = image right), y from top in heights, conf)
 _FIXED = (
@@ -70,3 +70,30 @@ def silhouette_keypoints(mask: np.ndarray, box: tuple[float, float, float, float
     keypoints[:, 0] = keypoints[:, 0] * sx + box[0]
     keypoints[:, 1] = keypoints[:, 1] * sy + box[1]
     return keypoints
+
+
+def split_people(mask: np.ndarray, min_sep: float = 0.12, min_drop: float = 0.08,
+                 min_peak: float = 0.65) -> list[tuple[int, int]]:
+    """Column ranges ``[c0, c1)`` of the people in one foreground blob, split between heads.
+
+    The blob's top profile (per column, the height of the highest foreground
+    pixel) has one peak per head. Peaks at least ``min_peak`` of the tallest,
+    ``min_sep`` blob heights apart, with a valley at least ``min_drop`` heights
+    below both, separate two people; the blob is cut at the valley's lowest column.
+    """
+    h, w = mask.shape
+    has = mask.any(axis=0)
+    profile = np.where(has, h - mask.argmax(axis=0), 0).astype(np.float64)
+    k = max(3, h // 25)
+    smooth = np.convolve(profile, np.ones(k) / k, mode="same")
+    sep = max(2, int(min_sep * h))
+    peaks = [c for c in range(w) if smooth[c] >= min_peak * smooth.max()
+             and smooth[c] == smooth[max(0, c - sep):c + sep + 1].max()]
+    peaks = [c for i, c in enumerate(peaks) if i == 0 or c - peaks[i - 1] > sep]  # one column per plateau
+    cuts = []
+    for a, b in zip(peaks, peaks[1:], strict=False):
+        valley = a + int(np.argmin(smooth[a:b + 1]))
+        if min(smooth[a], smooth[b]) - smooth[valley] >= min_drop * h:
+            cuts.append(valley)
+    edges = [0, *cuts, w]
+    return [(edges[i], edges[i + 1]) for i in range(len(edges) - 1)]

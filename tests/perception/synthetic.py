@@ -10,7 +10,8 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
-CUP_BGR = {"red": (40, 40, 200), "blue": (180, 70, 30), "white": (230, 232, 235), "black": (35, 35, 38)}
+# White cups look grey under the room light (as in the simulator renderer): V about 110-195.
+CUP_BGR = {"red": (40, 40, 200), "blue": (180, 70, 30), "white": (168, 170, 171), "black": (35, 35, 38)}
 
 
 def background() -> np.ndarray:
