@@ -47,12 +47,8 @@ def _chain_text(agents: tuple[QTerm, ...]) -> str:
 
 
 def _chain_guards(agents: tuple[QTerm, ...]) -> list[str]:
-    """``agent(V)`` for variable believers, and no agent twice in a row."""
-    guards = [f"agent({a.name})" for a in agents if a.kind == "var"]
-    for left, right in zip(agents, agents[1:], strict=False):
-        if left.kind == "var" or right.kind == "var":
-            guards.append(f"{_text(left)} != {_text(right)}")
-    return guards
+    """``agent(V)`` for each variable believer (the rule base normalises repeats)."""
+    return [f"agent({a.name})" for a in agents if a.kind == "var"]
 
 
 def compile_query(index: int, query: Query, time: int) -> str:
@@ -66,9 +62,9 @@ def compile_query(index: int, query: Query, time: int) -> str:
             raise QuerySyntaxError(f"query: believes(...) wraps a fluent ({', '.join(FLUENTS)}), found '{core}'")
         ct = _chain_text(chain)
         guards = _chain_guards(chain)
-        body = [f"believes({ct},{_text(core)},{time})", *guards]
-        demand.append(_rule(f"query_chain({ct})", guards))
-        demand.append(_rule(f"need({ct},{time})", guards))
+        body = [*guards, f"norm({ct},N__)", f"believes(N__,{_text(core)},{time})"]
+        demand.append(_rule(f"query_raw({ct})", guards))
+        demand.append(_rule(f"need_raw({ct},{time})", guards))
     elif core.name in FLUENTS:
         body = [f"holds({_text(core)},{time})"]
         demand.append(f"xreal({_text(core)},{time}) :- holds({_text(core)},{time}).")

@@ -2,7 +2,8 @@
 %
 % Defines:   bpoint/2, blast/3, bv/4, believes/3, bwhy/4, kept_lookalike/4, retract/3
 % Reads:     world.lp, perception.lp; communication.lp (heard/4);
-%            optional: init_believes/2 (initial beliefs), need/2 (query demand: chain, time)
+%            optional: init_believes/2 (initial beliefs), need/2 (query demand: chain, time),
+%            need_raw/2 (the same for chains still to normalise)
 % Constants: none
 % Paper:     Sec. III, Eq. (eqn:mindpg) and the Principle of Inertia; nested chains are our extension
 % Tested by: tests/rules/test_belief.py
@@ -14,6 +15,7 @@
 % between two points they are unchanged, and blast/3 finds the point in force.
 
 #defined need/2.
+#defined need_raw/2.
 #defined heard/4.
 
 % --- belief points and the point in force at each time ------------------------
@@ -110,4 +112,5 @@ bwhy(C,val(O,K,V),T,peeked(O,T)) :- obs_vals(C,O,T), holds(val(O,K,V),T), not mi
 bwhy(C,F,0,initial) :- init_mid(C,_,F), bv(C,_,F,0), F != unknown.
 
 % --- beliefs at the times queries ask about ---------------------------------------
+need(N,T) :- need_raw(C,T), norm(C,N).
 believes(C,F,T) :- need(C,T), blast(C,T,L), bv(C,_,F,L), F != unknown.

@@ -1,10 +1,11 @@
 % perception.lp -- who witnesses each event, and which sites a chain observes when.
 %
 % Defines:   actor/2, event_room/3, witnesses/3, leaves/3, sees_leave/3, lookalike/2, look/2,
-%            chain/1, chain_agent/2, chain_first/2, chain_last/2, all_witness/3,
+%            chain/1, norm/2, chain_agent/2, chain_first/2, chain_last/2, all_witness/3,
 %            lookaround/3, obs_site/3, obs_room/3, obs_vals/3, observing/2, content/3
 % Reads:     world.lp; agent/1, object/1, place/1, room/1, in_room/2, open/1, attr/3;
-%            optional: perception_given/0, saw/3, blind/3, query_chain/1, init_believes/2
+%            optional: perception_given/0, saw/3, blind/3, query_chain/1, query_raw/1,
+%            init_believes/2
 % Constants: none
 % Paper:     Sec. III, belief parse graph (Eq. eqn:mindpg): an agent keeps what it last observed
 % Tested by: tests/rules/test_perception.py
@@ -17,6 +18,7 @@
 #defined open/1.
 #defined attr/3.
 #defined query_chain/1.
+#defined query_raw/1.
 #defined init_believes/2.
 
 % --- the actor of each event (its first argument) -----------------------------
@@ -64,6 +66,13 @@ look(O,L) :- object(O), L = #min{ O2 : lookalike(O,O2) }.
 % --- chains: [A1,...,Ak] as c(A1,c(A2,...c(Ak,nil))) ----------------------------
 chain(c(A,nil)) :- agent(A).
 chain(C) :- query_chain(C).
+% Chains a query names may repeat an agent in a row ([a,a] is [a]): normalise them.
+raw(R) :- raw(c(_,R)), R != nil.
+raw(C) :- query_raw(C).
+norm(c(A,nil),c(A,nil)) :- raw(c(A,nil)).
+norm(c(A,R),N) :- raw(c(A,R)), norm(R,N), N = c(A,_).
+norm(c(A,R),c(A,N)) :- raw(c(A,R)), norm(R,N), N = c(B,_), B != A.
+chain(N) :- query_raw(C), norm(C,N).
 chain(C) :- init_believes(C,_).
 sub(C,C) :- chain(C).
 sub(C,R) :- sub(C,c(_,R)), R != nil.

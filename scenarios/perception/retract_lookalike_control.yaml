@@ -1,11 +1,12 @@
 name: one of two look-alikes removed while the owner is away
 description: >
-  As retract_lookalike.yaml, but Anne only hides C1. Sally sees one white cup where she expected
-  two: she retracts the belief about the cup that really left (the ambiguity of which one left
-  is resolved in favour of reality) and keeps C2. No false belief.
-# Derivation. Step 3 enter(sally): table, class white cup: B = {c1,c2}, S = {c2}: |S| < |B| ->
-# retract the objects of B not in S = {c1}. kept = {c2}, new = 0. Anne's hands still hold c3,
-# which sally believes already (kept). n = 4.
+  As retract_lookalike.yaml, but Anne only hides C1. Sally sees a white cup (C2) where she
+  expected C1 and C2: people see appearance, not identity, so the look-alike keeps both beliefs
+  and she now falsely believes C1 is on the table. (Re-derived by hand at 10:35 UTC after the
+  count-free observation rule of docs/semantics.md replaced the counting one.)
+# Derivation. Step 3 enter(sally), look-around at 4: c1 believed on the table, not there, but a
+# white look-alike (c2) is -> keep; c2 there -> confirm. Anne's hands hold c3, believed held by
+# anne since the look-around at 0 -> confirm. Nothing is free, nothing learnt. n = 4.
 agents: [sally, anne]
 rooms: [room]
 places:
@@ -26,13 +27,13 @@ events:
   - "enter(sally, room)"
 queries:
   - query: "believes(sally, at(O, table))"
-    expect: [{O: c2}]
+    expect: [{O: c1}, {O: c2}]
   - query: "believes(sally, at(c1, P))"
-    expect: []
+    expect: [{P: table}]
   - query: "believes(sally, at(c1, P)) @ 3"
     expect: [{P: table}]
   - query: "false_belief(sally, c1)"
-    expect: no
+    expect: yes
   - query: "false_belief(sally, c2)"
     expect: no
   - query: "believes(sally, held(c3, A))"
@@ -40,4 +41,4 @@ queries:
   - query: "at(O, table)"
     expect: [{O: c2}]
   - query: "believes(anne, believes(sally, at(O, table)))"
-    expect: [{O: c2}]
+    expect: [{O: c1}, {O: c2}]

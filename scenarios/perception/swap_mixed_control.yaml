@@ -1,15 +1,15 @@
-name: swap with the different-looking cup, resolved in favour of reality
+name: swap with the different-looking cup beside a look-alike
 description: >
   As swap_mixed.yaml without cup D: Alice swaps red cup A (left, beside red cup C) with blue cup
-  B (right). Back, Bob sees one red cup where he expected two: the belief retracted is the one
-  about the cup that really left (A), not C, though he cannot tell them apart. A, now without a
-  place, is learned on the right tray (the only unexplained red cup there), B on the left. All
-  his beliefs end up true.
-# Derivation. t=0: left {a,c}, right {b} learned. Step 1 swap(alice,cup_a,cup_b): left {c,b},
-# right {a}. Step 2 enter(bob). Retraction: left, red: B = {a,c}, S = {c} -> drop a (in B, not
-# in S); right, blue: B = {b}, S = {} -> drop b. Learning: left, blue: kept {}, new = 1,
-# cand = {b} -> at(b,left); left, red: kept {c}, new = 0; right, red: kept {}, new = 1,
-# cand = {a} -> at(a,right). n = 3.
+  B (right). Back, Bob still sees a red cup on the left (C), which keeps his belief about A:
+  he falsely believes A is on the left. Nothing blue is on the right, so his belief about B is
+  retracted and B, seen on the left, is learnt there. (Re-derived by hand at 10:35 UTC after the
+  count-free observation rule of docs/semantics.md replaced the counting one.)
+# Derivation. t=0: left {a,c}, right {b} learnt. Step 1 swap(alice,cup_a,cup_b): left {c,b},
+# right {a}. Step 2 enter(bob), look-around at 3: a believed left, not there, red look-alike c
+# there -> keep; c -> confirm; b believed right, nothing blue there -> retract. Learning: b is
+# free, seen on the left; the only look-alike kept on the left without being there is a, which
+# is red, not blue -> b learnt on the left. a is not free. n = 3.
 agents: [bob, alice]
 rooms: [room]
 places:
@@ -28,11 +28,11 @@ events:
   - "enter(bob, room)"
 queries:
   - query: "believes(bob, at(O, left_tray))"
-    expect: [{O: cup_b}, {O: cup_c}]
+    expect: [{O: cup_a}, {O: cup_b}, {O: cup_c}]
   - query: "believes(bob, at(O, right_tray))"
-    expect: [{O: cup_a}]
+    expect: []
   - query: "false_belief(bob, cup_a)"
-    expect: no
+    expect: yes
   - query: "false_belief(bob, cup_b)"
     expect: no
   - query: "believes(bob, at(cup_a, P)) @ 2"
@@ -40,4 +40,4 @@ queries:
   - query: "at(cup_a, P)"
     expect: [{P: right_tray}]
   - query: "believes(alice, believes(bob, at(cup_a, P)))"
-    expect: [{P: right_tray}]
+    expect: [{P: left_tray}]
