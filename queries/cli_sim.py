@@ -170,6 +170,50 @@ def script_cmd(seed: int, frames: int, paper: str | None) -> None:
     click.echo(yaml.safe_dump(script_to_dict(s), sort_keys=False), nl=False)
 
 
+@sim.command("noise-check")
+@click.option("--noise", default="default", show_default=True, help="Noise preset to check.")
+@click.option("--seeds", default="90001,90002,90003,90004", show_default=True,
+              help="Comma-separated random-scene seeds (default: the calibration scenes).")
+@click.option("--frames", type=click.IntRange(100), default=2272, show_default=True)
+@click.option("--queries", type=click.IntRange(1), default=2000, show_default=True)
+@click.option("--calibrate", is_flag=True, help="Bisect the difficulty factor instead (slow).")
+def noise_check_cmd(noise: str, seeds: str, frames: int, queries: int, calibrate: bool) -> None:
+    """Single-view localisation accuracy of untouched cups under a noise preset.
+
+    The reference localiser and its queries are described in docs/simulator.md
+    (Calibration). Prints one line per scene, then the mean.
+
+    \b
+    $ beliefkb sim noise-check --seeds 90001 --frames 600 --queries 200
+    seed=90001 accuracy=...
+    mean=...
+    """
+    import numpy as np
+
+    from perception.sim import build_scene
+    from perception.sim.calibrate import calibrate_scale, reference_accuracy
+    from perception.sim.noise import preset
+    from perception.sim.randomscript import random_script
+
+    try:
+        seed_list = tuple(int(x) for x in seeds.split(","))
+    except ValueError as err:
+        raise click.BadParameter(f"found {seeds!r}; expected integers separated by commas", param_hint="--seeds") from err
+    if calibrate:
+        cal = calibrate_scale(seeds=seed_list, frames=frames, n_queries=queries)
+        for k, acc in cal.probes:
+            click.echo(f"scale={k} accuracy={acc}")
+        click.echo(f"best scale={cal.scale} accuracy={cal.accuracy}")
+        return
+    model = preset(noise)
+    accs = []
+    for s in seed_list:
+        acc = reference_accuracy(build_scene(random_script(s, frames=frames), seed=s, noise=model), queries, seed=s)
+        accs.append(acc)
+        click.echo(f"seed={s} accuracy={acc:.4f}")
+    click.echo(f"mean={float(np.nanmean(accs)):.4f}")
+
+
 @sim.command("list")
 def list_cmd() -> None:
     """List the paper's scripted set-ups with their descriptions.
