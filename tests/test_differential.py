@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import os
 import random
+from itertools import product
 import sys
 import tempfile
 from collections.abc import Iterable
@@ -109,7 +110,8 @@ def expected_answers(sc: Scenario, m: OracleModel, seed: int = 0, full: bool = F
 
     def chains_query(k: int, t: int) -> None:
         for name in FLUENT_QUERIES:
-            rows = {r | frozenset(zip(CHAIN_VARS, c)) for c in all_chains(sc.agents, k)
+            # chain variables range over every k-tuple; [a,a] is [a] (semantics.md, D3)
+            rows = {r | frozenset(zip(CHAIN_VARS, c)) for c in product(sc.agents, repeat=k)
                     for r in _rows(m.beliefs(c, t), name)}
             out[f"{_nest(CHAIN_VARS[:k], _fl(name))} @ {t}"] = frozenset(rows)
 
