@@ -156,7 +156,7 @@ def test_a_remaining_lookalike_keeps_both_beliefs() -> None:
     assert m2.believes(("sally",), ("loc", "c2"), 4) is None
 
 
-def test_learn_needs_no_more_candidates_than_unexplained_objects() -> None:
+def test_unknown_lookalikes_are_taken_for_the_kept_object() -> None:
     init = ["in(sally,r1)", "in(anne,r1)", "at(c1,t1)", "at(c2,bin)", "at(c3,bin)"]
     ev = ["exit(sally,r1)", "move(anne,c1,bin)", "move(anne,c2,t1)", "move(anne,c3,t1)",
           "enter(sally,r1)"]
@@ -420,3 +420,18 @@ def test_agents_without_a_room_are_out() -> None:
     assert m.holds(term("in(bob,r2)"), 1)
     assert m.believes(("sally",), ("room", "bob"), 0) is None  # nobody sees who is nowhere
     assert m.believes(("bob",), term("in(bob,r2)"), 1)
+
+
+def test_taking_for_a_kept_lookalike_is_per_site_and_per_look() -> None:
+    # sally saw c1 on t1; c2, c3 (red cups like c1) and b1 (blue) were in the closed bin.
+    blue = {"b1": {"colour": "blue", "kind": "cup"}}
+    init = ["in(sally,r1)", "in(anne,r1)", "at(c1,t1)", "at(c2,bin)", "at(c3,bin)", "at(b1,bin)"]
+    ev = ["exit(sally,r1)", "move(anne,c1,bin)", "move(anne,c2,t1)", "move(anne,b1,t1)",
+          "move(anne,c3,t2)", "enter(sally,r1)"]
+    m = track(cups(ev, n=3, init=init, extra=blue))
+    # t1: c1 kept (c2 looks like it); c2 is taken for c1 (not learnt); b1 looks different: learnt.
+    assert loc(m, ("sally",), "c1", 6) == "at(c1,t1)"
+    assert m.believes(("sally",), ("loc", "c2"), 6) is None
+    assert loc(m, ("sally",), "b1", 6) == "at(b1,t1)"
+    # t2: nothing is kept there, so c3 is learnt although it looks like c1.
+    assert loc(m, ("sally",), "c3", 6) == "at(c3,t2)"
