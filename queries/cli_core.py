@@ -127,6 +127,31 @@ def demo() -> None:
             click.echo(f"    because: {answer.explanation}")
 
 
+@click.command()
+@click.argument("scenario", type=click.Path())
+@click.option("--out", "out", required=True, type=click.Path(), help="HTML file to write.")
+@click.option("--kb", "kb_file", type=click.Path(), help="Also save the KB as JSON to FILE.")
+@rules_option
+@scripts_option
+def graph(scenario: str, out: str, kb_file: str | None, rules: tuple[str, ...], allow_scripts: bool) -> None:
+    """Draw reality and each agent's belief over time as an HTML page (and save the KB).
+
+    \b
+    $ beliefkb graph scenarios/classic/sally_anne.yaml --out sally.html --kb sally.json
+    wrote sally.html
+    """
+    from kb.persist import write_atomic
+    from queries.picture import timeline_html
+
+    kb = KB.from_scenario(scenario, rules, allow_scripts=allow_scripts)
+    events = [(e.time, str(e.term)) for e in kb.scenario.events]
+    write_atomic(out, timeline_html(kb.graph(), events))
+    click.echo(f"wrote {out}")
+    if kb_file:
+        kb.save(kb_file)
+        click.echo(f"wrote {kb_file}")
+
+
 @click.command("reasoning")
 @click.option("--events", default=2000, show_default=True)
 @click.option("--objects", default=16, show_default=True)
@@ -153,5 +178,5 @@ def bench_reasoning(events: int, objects: int, agents: int, n_queries: int, seed
     click.echo(result)
 
 
-COMMANDS += [query, explain, suite, demo]
+COMMANDS += [query, explain, suite, graph, demo]
 BENCH_COMMANDS += [bench_reasoning]

@@ -13,15 +13,18 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import clingo
+import networkx as nx
 
 from kb.errors import QuerySyntaxError
 from kb.facts import scenario_facts, symbol_to_value
+from kb.graph import build_graph
 from kb.model import Scenario
+from kb.persist import read_kb_file, write_kb_file
 from kb.scenario import load_scenario, validate
 from queries.compile import EXPLAIN_RULES, SHOW_ANSWERS, SHOW_EXPLAIN, compile_query
 from queries.explain import Explanation, explain_answer
 from queries.language import Query, check_query, parse_query
-from rules.loader import RuleFile, core_rules, load_rule_file
+from rules.loader import RuleFile, core_rules, load_rule_file, parse_rule_text
 from rules.solve import SolveResult, solve
 
 __all__ = ["KB", "Answer"]
@@ -46,6 +49,7 @@ class KB:
     timeout: float = 60.0
     failures: list[tuple[str, int, str]] = field(default_factory=list)
     last: SolveResult | None = None
+    _graph: nx.MultiDiGraph | None = field(default=None, repr=False)
 
     @classmethod
     def from_scenario(cls, scenario: Scenario | str | Path, rules: tuple | list = (), *,
@@ -54,6 +58,13 @@ class KB:
 
         Rule files named by the scenario come first, then ``rules`` (user files).
         """
+        if not isinstance(scenario, Scenario) and str(scenario).endswith(".json"):
+            kb = cls.load(scenario, allow_scripts=allow_scripts, timeout=timeout)
+            extra = tuple(load_rule_file(p, allow_scripts=allow_scripts) for p in map(str, rules))
+            if extra:
+                kb.rule_files += extra
+                kb._graph = None
+            return kb
         if not isinstance(scenario, Scenario):
             scenario = load_scenario(scenario)
         else:
@@ -61,6 +72,26 @@ class KB:
         paths = [*scenario.rule_files, *map(str, rules)]
         files = tuple(load_rule_file(p, allow_scripts=allow_scripts) for p in paths)
         return cls(scenario=scenario, rule_files=files, timeout=timeout)
+
+    @classmethod
+    def load(cls, path: str | Path, *, allow_scripts: bool = False, timeout: float = 60.0) -> KB:
+        """Load a KB saved by :meth:`save`; its queries re-solve the saved program."""
+        scenario, rules, graph = read_kb_file(path)
+        files = tuple(parse_rule_text(text, name, allow_scripts=allow_scripts) for name, text in rules)
+        return cls(scenario=scenario, rule_files=files, timeout=timeout, _graph=graph)
+
+    def save(self, path: str | Path) -> None:
+        """Write the KB (scenario, rule texts, temporal graph) as versioned JSON, atomically."""
+        write_kb_file(path, self.scenario, [(f.name, f.text) for f in self.rule_files], self.graph())
+
+    def graph(self) -> nx.MultiDiGraph:
+        """The temporal knowledge graph: reality and every first-order (and queried) belief."""
+        if getattr(self, "_graph", None) is None:
+            program = "\n".join([scenario_facts(self.scenario), "#show holds/2. #show bv/4."])
+            result = solve((*core_rules(), *self.rule_files), program, timeout=self.timeout,
+                           user_files=tuple(f.name for f in self.rule_files))
+            self._graph = build_graph(self.scenario, result.atoms)
+        return self._graph
 
     def ask(self, query: str, *, explain: bool = True) -> list[Answer]:
         """Answer one query (see :mod:`queries.language`)."""

@@ -19,7 +19,8 @@ import clingo.ast as cast
 
 from kb.errors import RuleFileError
 
-__all__ = ["CORE_FILES", "RuleFile", "core_rules", "load_rule_file", "scenario_rule_path"]
+__all__ = ["CORE_FILES", "RuleFile", "core_rules", "load_rule_file", "parse_rule_text",
+           "scenario_rule_path"]
 
 log = logging.getLogger(__name__)
 
@@ -35,6 +36,7 @@ class RuleFile:
 
     name: str
     statements: tuple[cast.AST, ...]
+    text: str = ""
 
 
 def _parse(text: str, name: str, allow_scripts: bool) -> RuleFile:
@@ -53,7 +55,7 @@ def _parse(text: str, name: str, allow_scripts: bool) -> RuleFile:
             line = stm.location.begin.line
             raise RuleFileError(
                 f"{name}:{line}: contains a #script block; refused (pass --allow-scripts to run it)")
-    return RuleFile(name=name, statements=tuple(statements))
+    return RuleFile(name=name, statements=tuple(statements), text=text)
 
 
 def _error_line(name: str, errors: list[str]) -> str:
@@ -78,6 +80,11 @@ def load_rule_file(path: str | Path, *, allow_scripts: bool = False) -> RuleFile
     except (OSError, UnicodeDecodeError) as err:
         raise RuleFileError(f"{path}: cannot read rule file ({err})") from err
     return _parse(text, str(path), allow_scripts)
+
+
+def parse_rule_text(text: str, name: str, *, allow_scripts: bool = False) -> RuleFile:
+    """Parse rule text kept elsewhere (e.g. in a saved KB), with the same checks as files."""
+    return _parse(text, name, allow_scripts)
 
 
 @functools.cache
