@@ -85,6 +85,16 @@ class Scene:
         """Person detections (COCO-17 keypoints) of one view for frames ``lo <= f < hi``."""
         return self.poses[view].records(lo, hi)
 
+    def interactions(self, obj: str, frame: int | None = None) -> int:
+        """How many times ``obj`` was picked up before ``frame`` (default: the whole scene).
+
+        Each grasp counts once, so a ``move`` or ``take`` counts 1 and a ``swap`` counts 1
+        for each of its two objects: the "# interactions" of the paper's Table I.
+        """
+        col = self.timeline.held_by[: self.n_frames if frame is None else frame, self.world.object_index(obj)]
+        held = col >= 0
+        return int(held[0]) + int(np.sum(held[1:] & ~held[:-1]))
+
     def tracks(self, view: int) -> list[Track]:
         """Ground-truth tracks of one view: every visible agent and object, by frame then id."""
         vt = self.truths[view]

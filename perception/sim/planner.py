@@ -77,6 +77,7 @@ class _Planner:
         self.slot_freed: dict[tuple[int, tuple[float, float, float]], int] = {}  # -> freed at frame
         self.room: list[str | None] = []
         self.plan = Plan(world=world, motions=[])
+        self.step_i = -1
 
     # -- initial state -------------------------------------------------------------
     def setup(self) -> None:
@@ -121,7 +122,7 @@ class _Planner:
 
     # -- helpers ---------------------------------------------------------------------
     def _where(self, step: Step, where: str) -> str:
-        return f"script {self.s.name}: step {step.agent} {step.do} ({where})"
+        return f"script {self.s.name}: steps[{self.step_i}] ({step.agent} {step.do}): {where}"
 
     def _object_at(self, step: Step, name: str) -> tuple[int, int, tuple[float, float, float]]:
         o = self.w.object_index(name)
@@ -208,13 +209,20 @@ class _Planner:
     # -- steps ---------------------------------------------------------------------
     def run(self) -> Plan:
         self.setup()
-        for step in self.s.steps:
-            a = self.w.agent_index(step.agent)
-            m = self.plan.motions[a]
-            if step.at > m.frame:
-                m.stand(step.at - m.frame)
-            getattr(self, "_do_" + step.do)(a, step)
-            m.stand(IDLE)
+        for i, step in enumerate(self.s.steps):
+            self.step_i = i
+            try:
+                a = self.w.agent_index(step.agent)
+                m = self.plan.motions[a]
+                if step.at > m.frame:
+                    m.stand(step.at - m.frame)
+                getattr(self, "_do_" + step.do)(a, step)
+                m.stand(IDLE)
+            except ScenarioError as err:
+                text = str(err)
+                if not text.startswith(f"script {self.s.name}:"):
+                    text = f"script {self.s.name}: steps[{i}] ({step.agent} {step.do}): {text}"
+                raise ScenarioError(text) from err
         return self.plan
 
     def _do_enter(self, a: int, step: Step) -> None:

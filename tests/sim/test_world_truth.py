@@ -103,3 +103,22 @@ def test_witnesses_are_the_people_in_the_room(fig3_scene) -> None:
     assert take.witnesses == ("h02",)
     put1 = next(e for e in fig3_scene.events if e.term == "put(h01,c01,table1)")
     assert put1.witnesses == ("h00", "h01")
+
+
+def test_interaction_counts(fig3_scene) -> None:
+    assert fig3_scene.interactions("c00") == 2  # held from the start, then taken by h02
+    assert fig3_scene.interactions("c01") == 1
+    assert fig3_scene.interactions("c04") == 0
+    assert fig3_scene.interactions("c00", frame=10) == 1
+
+
+def test_script_errors_name_the_step(tmp_path) -> None:
+    from kb.errors import ScenarioError
+    from perception.sim.script import parse_script
+
+    data = {"name": "bad", "objects": [{"name": "c00", "kind": "cup", "colour": "red", "material": "paper"}],
+            "initial": {"at": {"c00": "table1"}, "agents": {"h00": "room1"}},
+            "steps": [{"agent": "h00", "do": "take", "object": "c00"},
+                      {"agent": "h00", "do": "put", "object": "c00", "place": "tabel1"}]}
+    with pytest.raises(ScenarioError, match=r"script bad: steps\[1\] \(h00 put\): unknown place 'tabel1'.*did you mean 'table1'"):
+        build_scene(parse_script(data), views=1)
