@@ -11,8 +11,8 @@ description: >
 # Steps 0-7 fail: announce (tom in no room); peek(sally,shelf) (shelf in the hall);
 # set(sally,cup,...) and reach(sally,cup) (cup in the hall); move(sally,marble,shelf) (shelf not
 # in her room); swap(sally,marble,cup) (cup not in her room); exit(anne,room) (anne is in the
-# hall); take(tom,marble) (tom in no room). Step 8 peek(sally,box): box B = {}, S = {marble},
-# cand = {marble} -> [sally] at(marble,box). Step 9 swap(anne,cup,cup) fails (O1 = O2). n = 10.
+# hall); take(tom,marble) (tom in no room). Step 8 peek(sally,box): the marble is in the box and
+# sally has no belief about its location -> learnt: [sally] at(marble,box). Step 9 swap(anne,cup,cup) fails (O1 = O2). n = 10.
 agents: [sally, anne, tom]
 rooms: [room, hall]
 places:

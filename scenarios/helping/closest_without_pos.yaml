@@ -6,11 +6,11 @@ description: >
   and J3 on the kitchen table (same room); J4 is full but a different colour; J5, a look-alike
   on the counter itself, is empty. The answer is J3.
   Control: closest_without_pos_control.yaml (Dan watched Eve drink it).
-# Derivation. t=0: dan, eve in the kitchen: look-around learns counter {j1,j5} (B = {},
-# S = {j1,j5}, new = 2 = |cand|), table {j3, j4}. Pantry unseen. Initial vals are common
+# Derivation. t=0: dan, eve in the kitchen: look-around learns counter {j1,j5} (no prior
+# beliefs, nothing kept -> both learnt), table {j3, j4}. Pantry unseen. Initial vals are common
 # knowledge: content full for every bottle except j5 (empty). Step 0 exit(dan). Step 1
-# set(eve,j1,content,empty): eve alone. Step 2 enter(dan): counter B = {j1,j5}, S = {j1,j5};
-# table kept. Step 3 reach(dan,j1). n = 4. should_give(dan,O): I = j1 (believed at the counter,
+# set(eve,j1,content,empty): eve alone. Step 2 enter(dan): every bottle is where he believes
+# it -> confirm. Step 3 reach(dan,j1). n = 4. should_give(dan,O): I = j1 (believed at the counter,
 # its real site); wanted: orange juice_bottle, content full. Suitable: j2 (pantry), j3 (table);
 # not j1, j5 (empty), not j4 (green). Distance from the counter: j3 same room 1, j2 other room 2
 # -> j3.

@@ -5,10 +5,11 @@ description: >
   believes M1 and M2 are there, not M3, so he takes M3 for one of them: by the rule, the
   alphabetically first, M1, believed full. Hand him a full look-alike: M1 itself, now on the
   shelf. Control: lookalike_intended_control.yaml (Bob watched the swap).
-# Derivation. t=0: look-around learns table {m1,m2} (new = 2 = |cand|), shelf {m3}; vals are
+# Derivation. t=0: look-around learns table {m1,m2} (no prior beliefs), shelf {m3}; vals are
 # common knowledge: m1 full, m2 empty, m3 empty. Step 0 exit(bob). Step 1 swap(alice,m1,m3):
-# table {m3,m2}, shelf {m1}. Step 2 enter(bob): table B = {m1,m2}, S = {m2,m3} -> keep;
-# shelf B = {m3}, S = {m1} -> keep. Step 3 reach(bob,m3). n = 4. should_give: X = m3 at the
+# table {m3,m2}, shelf {m1}. Step 2 enter(bob): table: m1 not there but look-alikes are
+# -> keep, m2 confirm; shelf: m3 not there, look-alike m1 is -> keep; m3 on the table and m1 on
+# the shelf have believed locations -> not learnt. Step 3 reach(bob,m3). n = 4. should_give: X = m3 at the
 # table; bob believes m3 on the shelf; look-alikes believed at the table: m1, m2 -> I = m1.
 # Wanted: white milk_box + content full. Suitable: m1 (shelf); m2, m3 are empty -> m1.
 agents: [bob, alice]

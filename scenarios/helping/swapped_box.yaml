@@ -8,8 +8,8 @@ description: >
   Control: swapped_box_control.yaml (Bob watches the swap).
 # Derivation. t=0: both in the kitchen; look-around: table {m1}, shelf {m2} learned; the fridge is
 # closed (m3 unseen). Every chain believes the initial vals: m1 milk, m2 empty, m3 milk. Step 0
-# exit(bob). Step 1 swap(alice,m1,m2): alice alone. Step 2 enter(bob): table B = {m1}, S = {m2},
-# keep; shelf B = {m2}, S = {m1}, keep. Step 3 reach(bob,m2) (m2 is at the table, in his room).
+# exit(bob). Step 1 swap(alice,m1,m2): alice alone. Step 2 enter(bob): table: m1 not there, look-alike
+# m2 is -> keep; shelf: m2 not there, look-alike m1 is -> keep; nothing learnt. Step 3 reach(bob,m2) (m2 is at the table, in his room).
 # n = 4. should_give(bob,O) at 4: X = m2, real site table; bob does not believe m2 there but
 # believes its look-alike m1 there -> I = m1. Wanted: white milk_box, content milk. Suitable:
 # m1 (shelf), m3 (fridge); m2 is empty -> not suitable. Closest to the table (0,0): m1 at (4,0)

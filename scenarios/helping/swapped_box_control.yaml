@@ -4,7 +4,7 @@ description: >
   knows the box on the table is the empty M2 and reaches for it deliberately (to throw it away):
   hand him M2.
 # Derivation. Step 0 swap: both witness -> every chain m1 shelf, m2 table. Steps 1-2 exit/enter:
-# table B = {m2}, S = {m2}; shelf B = {m1}, S = {m1} -> kept. Step 3 reach(bob,m2). n = 4.
+# table m2, shelf m1 where believed -> confirm. Step 3 reach(bob,m2). n = 4.
 # should_give: bob believes m2 at its real site -> I = m2; wanted content empty; m2 really is
 # empty -> suitable -> m2.
 agents: [bob, alice]

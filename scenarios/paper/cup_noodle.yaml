@@ -10,9 +10,9 @@ description: >
 # h01 is in no room. Step 0 put -> [h00] at(c00,microwave). Step 1 exit(h00). Step 2
 # enter(h01): [h01] learns at(c00,microwave) and held(c01,h01). Steps 3-5 (h01 alone): c00 to
 # the counter, c01 into the microwave. Step 6 exit(h01). Step 7 enter(h00): look-around of open
-# places. microwave, class red cup noodle: B = {c00}, S = {c01} -> keep, new = 0. counter, same
-# class: B = {}, S = {c00}, new = 1, cand = objects of S without a location belief = {} (she
-# believes c00 is in the microwave) -> nothing learned. n = 8.
+# places. microwave: c00 not there, its look-alike c01 is -> keep. Learning: c01 (no belief) is in the
+# microwave, where she keeps the look-alike c00 that is not really there -> taken for c00, not
+# learnt; c00 on the counter has a believed location (microwave) -> not learnt. n = 8.
 agents: [h00, h01]
 rooms: [kitchen]
 places:

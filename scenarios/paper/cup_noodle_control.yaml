@@ -5,10 +5,9 @@ description: >
   a yellow one there (learned) and a red one on the counter, which can now only be hers (learned):
   no false belief.
 # Derivation as in cup_noodle.yaml up to step 6. Step 7 enter(h00): retraction first, at every
-# observed site: microwave, class red: B = {c00}, S = {} -> c00 dropped. Then learning:
-# microwave, class yellow: B = {}, S = {c01}, new = 1, cand = {c01} -> at(c01,microwave);
-# counter, class red: B = {}, S = {c00}, new = 1, cand = {c00} (no belief after retraction) ->
-# at(c00,counter). n = 8.
+# observed site: microwave: c00 believed there, nothing red there -> retract. Then learning:
+# c01 (no belief) in the microwave, no kept yellow look-alike there -> at(c01,microwave); c00
+# (just retracted) on the counter, nothing kept there -> at(c00,counter). n = 8.
 agents: [h00, h01]
 rooms: [kitchen]
 places:

@@ -4,7 +4,7 @@ description: >
   keeps her false belief. Control: cup_noodle_cupboard_control.yaml (different colour: she only
   learns that hers is gone, i.e. ignorance, which is not a false belief).
 # Derivation as in cup_noodle.yaml; at step 7 the cupboard is closed and not observed; the
-# microwave shows S = {c01} for B = {c00} in the same class -> keep. n = 8.
+# microwave holds c01, a look-alike of the believed c00 -> keep; c01 is taken for c00. n = 8.
 agents: [h00, h01]
 rooms: [kitchen]
 places:

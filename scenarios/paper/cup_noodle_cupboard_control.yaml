@@ -3,8 +3,8 @@ description: >
   As cup_noodle_cupboard.yaml with a yellow replacement. H00 sees no red cup noodle in the
   microwave: her belief about C00's location is dropped and nothing tells her where it went.
   Ignorance is not a false belief.
-# Derivation: step 7, microwave: class red B = {c00}, S = {} -> retract; class yellow B = {},
-# S = {c01}, cand = {c01} -> learned. The cupboard is closed: c00 is not seen anywhere. n = 8.
+# Derivation: step 7, microwave: c00 believed there, nothing red there -> retract; c01 (no
+# belief), no kept yellow look-alike there -> learnt. The cupboard is closed: c00 is not seen anywhere. n = 8.
 agents: [h00, h01]
 rooms: [kitchen]
 places:

@@ -9,11 +9,11 @@ description: >
 # Step 0 put -> [h00] at(c00,table1). Step 1 exit(h00). Step 2 enter(h01,room1): [h01]
 # look-around: table1 (open) holds c00, no belief -> learned; h01's hands hold c01 -> learned.
 # Step 3 put(h01,c01,table1) -> [h01] at(c01,table1). Step 4 enter(h02,room1): [h02] sees
-# table1 with {c00,c01}, no beliefs, new = 2 = |cand| -> both learned. Step 5 take(h02,c00):
+# table1 with {c00,c01}, no beliefs, nothing kept -> both learnt. Step 5 take(h02,c00):
 # h01, h02 witness -> held(c00,h02). Step 6 exit(h02,room1): h01, h02 witness. Step 7
 # enter(h02,room2), step 8 put(h02,c00,table2): h02 alone. Step 9 enter(h00,room1): [h00]
-# look-around: table1, class red cup: B = {c00}, S = {c01}; |S| >= |B| -> keep; new = 0 -> no
-# learning. n = 10.
+# look-around: table1: c00 not there, its look-alike c01 is -> keep; c01 (no belief) is taken for
+# the kept c00 -> not learnt. n = 10.
 agents: [h00, h01, h02]
 rooms: [room1, room2]
 places:

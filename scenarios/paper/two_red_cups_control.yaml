@@ -7,7 +7,7 @@ description: >
 # -> [h00] at(c01,table1). Step 3 exit(h01). Step 4 enter(h02): [h02] learns c00, c01 at table1.
 # Step 5 take(h02,c00): h00, h02 witness -> held(c00,h02). Step 6 exit(h02,room1): h00 witnesses.
 # Step 7 exit(h00,room1). Step 8 enter(h02,room2). Step 9 enter(h00,room2): h02 is there and
-# witnesses; [h00] look-around: hands of h02 hold c00, B = {c00} -> kept. Step 10
+# witnesses; [h00] look-around: hands of h02 hold c00, as believed -> confirm. Step 10
 # put(h02,c00,table2): h00, h02 witness -> at(c00,table2). n = 11.
 agents: [h00, h01, h02]
 rooms: [room1, room2]

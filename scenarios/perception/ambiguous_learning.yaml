@@ -1,15 +1,16 @@
 name: ambiguous learning among look-alikes
 description: >
   Sally leaves her white cup C1 on an open table. While she is out, Anne hides C1 in the
-  cupboard and puts two identical cups, C2 and C3, on the table. Sally sees two white cups where
-  she expected one: one of them is "hers" (belief kept), the other is new, but she cannot tell
-  which of C2, C3 it is, so she learns neither. Control: ambiguous_learning_control.yaml.
+  cupboard and puts two identical cups, C2 and C3, on the table. Sally sees white cups where she
+  expected hers: her belief is kept, and since she keeps a look-alike there that is not really
+  there, she takes the cups she sees for it and learns nothing about C2 or C3. Control: ambiguous_learning_control.yaml.
 # Derivation. t=0: sally alone in the room; look-around: her hands -> held(c1,sally). Step 0 put
 # c1 on the table. Step 1 exit(sally). Step 2 enter(anne): [anne] learns c1 at the table and
-# c2, c3 in her hands (B = {}, S = {c2,c3}, new = 2 = |cand|). Steps 3-6 anne alone. Step 7
-# enter(sally): table, class white cup: B = {c1}, S = {c2,c3}: |S| >= |B| -> keep c1;
-# kept = {c1}, new = 2 - 1 = 1, cand = {c2,c3} (no beliefs) -> |cand| = 2 > 1 -> none learned.
-# Anne's hands are empty. n = 8.
+# c2, c3 in her hands (no prior beliefs, nothing kept). Steps 3-6 anne alone. Step 7
+# enter(sally): table: c1 believed there, not there, look-alikes c2, c3 are -> keep. Learning:
+# c2, c3 have no believed location, but sally keeps the look-alike c1 at the table and it is not
+# really there -> both taken for c1, none learnt. Anne's hands are empty. [anne,sally] had no
+# belief at all (never together before) -> nothing kept -> c2, c3 learnt. n = 8.
 agents: [sally, anne]
 rooms: [room]
 places:

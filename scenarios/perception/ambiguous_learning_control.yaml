@@ -1,10 +1,10 @@
 name: unambiguous learning of one new look-alike
 description: >
   As ambiguous_learning.yaml, but Anne leaves C1 on the table, adds only C2 there and puts C3 in
-  the cupboard. Sally sees two white cups: C1 is accounted for, one cup is new and only one
-  candidate (C2) is without a believed place, so it is learned.
-# Derivation. Step 6 enter(sally): table, class white cup: B = {c1}, S = {c1,c2} -> keep;
-# new = 1, cand = {c2} -> at(c2,table). c3 is in the closed cupboard: unknown. n = 7.
+  the cupboard. Sally sees C1 where she believes it (confirmed) and C2, about which she
+  has no belief; the only look-alike she keeps there really is there, so C2 is learnt.
+# Derivation. Step 6 enter(sally): table: c1 there -> confirm; c2 (no belief), no kept
+# look-alike that is not really there -> at(c2,table). c3 is in the closed cupboard: unknown. n = 7.
 agents: [sally, anne]
 rooms: [room]
 places:

@@ -6,8 +6,8 @@ description: >
   Control: custom_appearance_control.yaml (default appearance keys: material is seen).
 # Derivation. Look class = (colour, kind): both cups red cups. t=0: look-around learns cup_a left,
 # cup_b right; vals: material glass / plastic are initial state, believed by every chain.
-# Step 0 exit(bob). Step 1 swap: alice alone. Step 2 enter(bob): left B = {cup_a}, S = {cup_b}
-# -> keep; right likewise. n = 3.
+# Step 0 exit(bob). Step 1 swap: alice alone. Step 2 enter(bob): left: cup_a not there, its look-alike
+# cup_b is -> keep; right likewise; nothing learnt. n = 3.
 agents: [bob, alice]
 rooms: [room]
 places:

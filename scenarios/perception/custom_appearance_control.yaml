@@ -4,9 +4,9 @@ description: >
   material, so glass and plastic cups look different and Bob, back in the room, revises both
   beliefs.
 # Derivation. Look classes: (red, cup, glass) = {cup_a}, (red, cup, plastic) = {cup_b}. Step 2
-# enter(bob): left, glass class: B = {cup_a}, S = {} -> retract; right, plastic: B = {cup_b},
-# S = {} -> retract; then left, plastic: cand = {cup_b} -> learned; right, glass: cup_a
-# learned. n = 3.
+# enter(bob): left: cup_a believed, no glass red cup there -> retract; right: cup_b believed, no
+# plastic one there -> retract; then cup_b (left) and cup_a (right), now without a believed
+# location and with no kept look-alike there -> learnt. n = 3.
 agents: [bob, alice]
 rooms: [room]
 places:

@@ -7,10 +7,10 @@ description: >
   initial belief and sees it. Watching Anne take it corrects Sally.
   Control: initial_belief_control.yaml.
 # Derivation. Before observing, [sally] at(marble,drawer) (beliefs:). Look-around at 0 for every
-# chain of {sally,anne} (both in the room): table, class blue marble. [sally]: B = {}, S =
-# {marble}, new = 1, cand = {} (marble believed in the drawer) -> nothing; drawer closed, not
-# observed -> at(marble,drawer) at 0. [anne], [anne,sally], [sally,anne]: no initial belief ->
-# cand = {marble} -> at(marble,table). Step 0 take(anne,marble): both -> held(marble,anne).
+# chain of {sally,anne} (both in the room): the table. [sally]: the marble seen there has a
+# believed location (drawer) -> not learnt; the drawer is closed, not observed ->
+# at(marble,drawer) at 0. [anne], [anne,sally], [sally,anne]: no belief about it -> learnt at
+# the table. Step 0 take(anne,marble): both -> held(marble,anne).
 # Step 1 put(anne,marble,table): both -> at(marble,table). n = 2.
 agents: [sally, anne]
 rooms: [room]

@@ -4,8 +4,8 @@ description: >
   drawer. The look-around at 0 shows the table without a blue marble: her belief is retracted at
   once (ignorance, not a false belief). Watching Anne take it out and put it on the table gives
   her a true belief.
-# Derivation. Before observing, [sally] at(marble,table). Look-around at 0: table, class blue
-# marble: B = {marble}, S = {} -> retract; nothing to learn. [anne]: no belief (drawer closed).
+# Derivation. Before observing, [sally] at(marble,table). Look-around at 0: the marble is
+# believed on the table, nothing like it there -> retract; nothing to learn. [anne]: no belief (drawer closed).
 # Step 0 take(anne,marble) (marble at the drawer, in her room): both -> held(marble,anne). Step 1
 # put(anne,marble,table): both -> at(marble,table). n = 2.
 agents: [sally, anne]

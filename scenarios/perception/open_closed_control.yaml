@@ -4,8 +4,8 @@ description: >
   retracted) and a marble on the right tray; retraction at every observed site happens before
   learning, so the marble, now without a believed location, is learned there.
 # Derivation. Step 4 enter(sally): observed sites: left_tray, right_tray, both agents' hands.
-# left_tray, class blue marble: B = {marble}, S = {} -> retract. right_tray: B = {}, S = {marble},
-# new = 1, cand = {marble} -> at(marble,right_tray). [anne,sally]: sally entered and both are in
+# left_tray: marble believed there, nothing like it there -> retract. right_tray: the marble,
+# now without a believed location, nothing kept there -> at(marble,right_tray). [anne,sally]: sally entered and both are in
 # the room, so the chain observes the same sites -> right_tray too. n = 5.
 agents: [sally, anne]
 rooms: [room]

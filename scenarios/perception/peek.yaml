@@ -6,8 +6,8 @@ description: >
   first).
 # Derivation. t=0: held(marble,sally). Step 0 put box. Step 1 exit(sally). Steps 2-3 anne alone:
 # marble to the basket. Step 4 enter(sally): nothing open. Step 5 peek(sally,basket): [sally]
-# observes the basket at t=6 as if open: B = {}, S = {marble}, new = 1, cand = {} (marble
-# believed at the box) -> nothing. n = 6.
+# observes the basket at t=6 as if open: the marble there has a believed location (the box)
+# -> not learnt. n = 6.
 agents: [sally, anne]
 rooms: [room]
 places:

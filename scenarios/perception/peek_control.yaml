@@ -3,9 +3,9 @@ description: >
   As peek.yaml, but Sally first peeks into the box (empty: her belief is dropped), then into the
   basket (a marble, and hers has no believed place any more: learned). Anne saw her look, but a
   peek is private to the peeker: Anne still thinks Sally believes the box.
-# Derivation. Step 5 peek(sally,box): at t=6 box B = {marble}, S = {} -> retract; nothing to
-# learn. Step 6 peek(sally,basket): at t=7 B = {}, S = {marble}, new = 1, cand = {marble} ->
-# at(marble,basket). [anne,sally] never observes through a peek -> box. n = 7.
+# Derivation. Step 5 peek(sally,box): at t=6 the marble is believed in the box, nothing like
+# it there -> retract; nothing to learn. Step 6 peek(sally,basket): at t=7 the marble, without a
+# believed location, nothing kept there -> at(marble,basket). [anne,sally] never observes through a peek -> box. n = 7.
 agents: [sally, anne]
 rooms: [room]
 places:

@@ -2,13 +2,14 @@ name: one of two look-alikes replaced while the owner is away
 description: >
   Sally sees her cups C1 and C2 on the table. While she is out, Anne hides C1 in the cupboard and
   puts a third identical cup, C3, on the table. Sally sees two white cups, as expected: her
-  belief about C1 survives and is false. Control: retract_lookalike_control.yaml (C1 removed,
-  nothing put in its place).
+  belief about C1 survives and is false. Control: retract_lookalike_control.yaml (C3 added,
+  nothing removed).
 # Derivation. t=0: sally and anne in the room; look-around: table {c1,c2}, no beliefs -> both
 # learned; anne's hands {c3} -> held(c3,anne). Step 0 exit(sally). Steps 1-3 anne alone. Step 4
-# enter(sally): table, class white cup: B = {c1,c2}, S = {c2,c3}: |S| >= |B| -> keep; new = 0.
-# Anne's hands are observed too: B = {c3}, S = {} -> the belief held(c3,anne) is retracted (and
-# the table has no unexplained cup to learn it from). n = 5.
+# enter(sally): table: c1 not there, look-alikes are -> keep; c2 -> confirm. Anne's hands are observed
+# too: c3 believed held by anne, her hands are empty -> retract. Learning: c3 (just retracted)
+# on the table, where sally keeps c1, a look-alike not really there -> taken for c1, not
+# learnt. n = 5.
 agents: [sally, anne]
 rooms: [room]
 places:

@@ -1,12 +1,14 @@
-name: one of two look-alikes removed while the owner is away
+name: a third look-alike added, none removed
 description: >
-  As retract_lookalike.yaml, but Anne only hides C1. Sally sees a white cup (C2) where she
-  expected C1 and C2: people see appearance, not identity, so the look-alike keeps both beliefs
-  and she now falsely believes C1 is on the table. (Re-derived by hand at 10:35 UTC after the
-  count-free observation rule of docs/semantics.md replaced the counting one.)
-# Derivation. Step 3 enter(sally), look-around at 4: c1 believed on the table, not there, but a
-# white look-alike (c2) is -> keep; c2 there -> confirm. Anne's hands hold c3, believed held by
-# anne since the look-around at 0 -> confirm. Nothing is free, nothing learnt. n = 4.
+  Control for retract_lookalike.yaml: Anne hides nothing; she only puts C3, which she was
+  holding, on the table beside C1 and C2. Back, Sally confirms C1 and C2, sees Anne's hands empty
+  (her belief that Anne holds C3 is retracted) and, since every look-alike she keeps on the table
+  really is there, learns C3 on the table. All her beliefs are true.
+# Derivation. t=0: both in the room; look-around: table {c1,c2}, anne's hands {c3} learnt by
+# every chain. Step 0 exit(sally). Step 1 put(anne,c3,table): anne alone. Step 2 enter(sally):
+# look-around at 3: c1, c2 on the table as believed -> confirm; c3 believed in anne's hands,
+# which are empty -> retract. Learning: c3 (just retracted) on the table; no look-alike kept
+# there without really being there -> at(c3,table). [anne,sally] observes the same. n = 3.
 agents: [sally, anne]
 rooms: [room]
 places:
@@ -22,23 +24,20 @@ initial:
   held: {c3: anne}
 events:
   - "exit(sally, room)"
-  - "take(anne, c1)"
-  - "put(anne, c1, cupboard)"
+  - "put(anne, c3, table)"
   - "enter(sally, room)"
 queries:
-  - query: "believes(sally, at(O, table))"
-    expect: [{O: c1}, {O: c2}]
-  - query: "believes(sally, at(c1, P))"
-    expect: [{P: table}]
-  - query: "believes(sally, at(c1, P)) @ 3"
-    expect: [{P: table}]
-  - query: "false_belief(sally, c1)"
-    expect: yes
-  - query: "false_belief(sally, c2)"
-    expect: no
-  - query: "believes(sally, held(c3, A))"
-    expect: [{A: anne}]
   - query: "at(O, table)"
-    expect: [{O: c2}]
+    expect: [{O: c1}, {O: c2}, {O: c3}]
+  - query: "believes(sally, at(O, table))"
+    expect: [{O: c1}, {O: c2}, {O: c3}]
+  - query: "believes(sally, held(c3, A)) @ 2"
+    expect: [{A: anne}]
+  - query: "false_belief(sally, c3) @ 2"
+    expect: yes
+  - query: "false_belief(sally, c3)"
+    expect: no
+  - query: "false_belief(sally, c1)"
+    expect: no
   - query: "believes(anne, believes(sally, at(O, table)))"
-    expect: [{O: c1}, {O: c2}]
+    expect: [{O: c1}, {O: c2}, {O: c3}]

@@ -8,8 +8,8 @@ description: >
 # Step 0 put box: both. Step 1 exit(sally): both -> out(sally). Step 2
 # move(anne,marble,basket): anne alone (precondition: basket in her room, marble at a place in
 # her room). Step 3: reveal(box) and reveal(basket) at once: every chain all of whose agents are
-# in the room at t=3 observes both as if open at t=4; sally is out, so only [anne]: box B = {},
-# S = {}; basket B = {marble}, S = {marble} -> kept. Step 4 enter(sally): closed places, empty
+# in the room at t=3 observes both as if open at t=4; sally is out, so only [anne]: the marble is
+# in the basket, as believed -> confirm. Step 4 enter(sally): closed places, empty
 # hands. n = 5.
 agents: [sally, anne]
 rooms: [room]

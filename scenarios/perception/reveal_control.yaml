@@ -5,9 +5,9 @@ description: >
   Sally drops "box" and learns "basket" at once; so does Anne's model of Sally.
 # Derivation. Steps 0-2 as in reveal.yaml. Step 3 enter(sally): nothing open. Step 4
 # reveal(box), reveal(basket): sally and anne are in the room at t=4, so [sally], [anne],
-# [sally,anne], [anne,sally] observe both at t=5. For [sally]: box, class blue marble:
-# B = {marble}, S = {} -> retract; basket: B = {}, S = {marble}, new = 1, cand = {marble} ->
-# at(marble,basket). [anne,sally] has the same mid beliefs (box) -> basket too. n = 5.
+# [sally,anne], [anne,sally] observe both at t=5. For [sally]: the marble is believed in
+# the box, nothing like it there -> retract; then the marble, seen in the basket without a
+# believed location -> at(marble,basket). [anne,sally] has the same mid beliefs (box) -> basket too. n = 5.
 agents: [sally, anne]
 rooms: [room]
 places:

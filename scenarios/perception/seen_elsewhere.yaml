@@ -5,9 +5,8 @@ description: >
   one on the tray could be another marble, so her belief is kept. (Learning only places objects
   with no believed location: docs/semantics.md, "learn".)
   Control: seen_elsewhere_control.yaml (the reverse move: open tray to closed box).
-# Derivation. Step 4 enter(sally): observed: tray (open), hands. tray, class blue marble:
-# B = {}, S = {marble}, keep, new = 1, cand = objects of S without a location belief = {} ->
-# nothing. The box is closed and not observed -> at(marble,box) stays. n = 5.
+# Derivation. Step 4 enter(sally): observed: tray (open), hands. the marble on the tray
+# has a believed location (the box) -> not learnt; nothing believed on the tray. The box is closed and not observed -> at(marble,box) stays. n = 5.
 agents: [sally, anne]
 rooms: [room]
 places:

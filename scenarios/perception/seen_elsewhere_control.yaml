@@ -3,7 +3,8 @@ description: >
   Anne moves Sally's marble from an open tray into a closed box. Back in the room, Sally sees the
   tray empty: her belief is dropped, and nothing tells her where the marble went. Ignorance, not
   a false belief.
-# Derivation. Step 4 enter(sally): tray, class blue marble: B = {marble}, S = {} -> retract;
+# Derivation. Step 4 enter(sally): the marble is believed on the tray, nothing like it there
+# -> retract;
 # nothing to learn (the box is closed). n = 5.
 agents: [sally, anne]
 rooms: [room]

@@ -7,8 +7,8 @@ description: >
 # Derivation. t=0: both in the room; look-around: left_tray {cup_a}, right_tray {cup_b}, no
 # prior beliefs -> learned by every chain. Step 0 exit(bob). Step 1 swap(alice,cup_a,cup_b):
 # alice alone -> [alice] cup_a right, cup_b left. Step 2 enter(bob): [bob] and [alice,bob],
-# [bob,alice] observe both trays: left, class red cup: B = {cup_a}, S = {cup_b} -> keep, new = 0;
-# right: B = {cup_b}, S = {cup_a} -> keep. n = 3.
+# [bob,alice] observe both trays: left: cup_a not there, its look-alike cup_b is -> keep;
+# right: cup_b not there, cup_a is -> keep; both seen cups have believed locations. n = 3.
 agents: [bob, alice]
 rooms: [room]
 places:

@@ -3,9 +3,10 @@ description: >
   As swap_lookalike.yaml with a red and a blue cup. Back in the room, Bob sees that the left tray
   holds no red cup and the right tray no blue one (both beliefs retracted), then learns each cup
   where it really is.
-# Derivation. Step 2 enter(bob): retraction first: left, class red: B = {cup_a}, S = {} ->
-# drop cup_a; right, class blue: B = {cup_b}, S = {} -> drop cup_b. Learning: left, class blue:
-# B = {}, S = {cup_b}, new = 1, cand = {cup_b} -> learned; right, class red -> cup_a learned.
+# Derivation. Step 2 enter(bob): retraction first: left: cup_a believed, nothing red there
+# -> retract; right: cup_b believed, nothing blue there -> retract. Learning: cup_b on the left
+# and cup_a on the right, without believed locations and with no kept look-alike there ->
+# learnt.
 # Same for [alice,bob] and [bob,alice] (bob entered, both present). n = 3.
 agents: [bob, alice]
 rooms: [room]

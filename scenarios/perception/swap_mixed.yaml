@@ -1,14 +1,14 @@
 name: swap of look-alikes beside a different-looking cup
 description: >
   Bob has seen two red cups (A, C) on the left tray and a red cup D and a blue cup B on the
-  right tray. While he is out, Alice swaps A and D (look-alikes). Back in the room, each tray
-  shows the same number of cups of each look as before: all his beliefs are kept; those about A
-  and D are false. Control: swap_mixed_control.yaml (A is swapped with the blue cup).
-# Derivation. t=0: both in the room; look-around: left {a,c}, right {d,b}; no prior beliefs;
-# per look class new = |cand| -> every cup learned by every chain. Step 0 exit(bob). Step 1
-# swap(alice,cup_a,cup_d): alice alone. Step 2 enter(bob): left, red: B = {a,c}, S = {d,c} ->
-# keep (new = 0); right, red: B = {d}, S = {a} -> keep; right, blue: B = {b}, S = {b} -> keep.
-# n = 3.
+  right tray. While he is out, Alice swaps A and D (look-alikes). Back in the room, wherever he
+  believes a cup there is a cup that looks like it: all his beliefs are kept; those about A and
+  D are false. Control: swap_mixed_control.yaml (Bob watches the swap).
+# Derivation. t=0: both in the room; look-around: left {a,c}, right {d,b}; no prior beliefs,
+# nothing kept -> every cup learnt by every chain. Step 0 exit(bob). Step 1
+# swap(alice,cup_a,cup_d): alice alone. Step 2 enter(bob): left: a not there, red look-alikes
+# (c, d) are -> keep; c -> confirm; right: d not there, red a is -> keep; b -> confirm. Nothing
+# is without a believed location -> nothing learnt. n = 3.
 agents: [bob, alice]
 rooms: [room]
 places:

@@ -1,15 +1,10 @@
-name: swap with the different-looking cup beside a look-alike
+name: swap of look-alikes beside a different-looking cup, watched
 description: >
-  As swap_mixed.yaml without cup D: Alice swaps red cup A (left, beside red cup C) with blue cup
-  B (right). Back, Bob still sees a red cup on the left (C), which keeps his belief about A:
-  he falsely believes A is on the left. Nothing blue is on the right, so his belief about B is
-  retracted and B, seen on the left, is learnt there. (Re-derived by hand at 10:35 UTC after the
-  count-free observation rule of docs/semantics.md replaced the counting one.)
-# Derivation. t=0: left {a,c}, right {b} learnt. Step 1 swap(alice,cup_a,cup_b): left {c,b},
-# right {a}. Step 2 enter(bob), look-around at 3: a believed left, not there, red look-alike c
-# there -> keep; c -> confirm; b believed right, nothing blue there -> retract. Learning: b is
-# free, seen on the left; the only look-alike kept on the left without being there is a, which
-# is red, not blue -> b learnt on the left. a is not free. n = 3.
+  As swap_mixed.yaml, but Bob sees Alice swap A and D before he goes out and comes back: every
+  cup is where he believes it.
+# Derivation. t=0: left {a,c}, right {d,b} learnt. Step 0 swap(alice,cup_a,cup_d): both witness
+# -> every chain a right, d left. Step 1 exit(bob). Step 2 enter(bob): look-around at 3: every
+# cup where believed -> confirm. n = 3.
 agents: [bob, alice]
 rooms: [room]
 places:
@@ -19,25 +14,24 @@ objects:
   cup_a: {kind: cup, colour: red}
   cup_b: {kind: cup, colour: blue}
   cup_c: {kind: cup, colour: red}
+  cup_d: {kind: cup, colour: red}
 initial:
   in: {bob: room, alice: room}
-  at: {cup_a: left_tray, cup_c: left_tray, cup_b: right_tray}
+  at: {cup_a: left_tray, cup_c: left_tray, cup_d: right_tray, cup_b: right_tray}
 events:
+  - "swap(alice, cup_a, cup_d)"
   - "exit(bob, room)"
-  - "swap(alice, cup_a, cup_b)"
   - "enter(bob, room)"
 queries:
   - query: "believes(bob, at(O, left_tray))"
-    expect: [{O: cup_a}, {O: cup_b}, {O: cup_c}]
-  - query: "believes(bob, at(O, right_tray))"
-    expect: []
+    expect: [{O: cup_c}, {O: cup_d}]
+  - query: "at(O, left_tray)"
+    expect: [{O: cup_c}, {O: cup_d}]
   - query: "false_belief(bob, cup_a)"
-    expect: yes
-  - query: "false_belief(bob, cup_b)"
     expect: no
-  - query: "believes(bob, at(cup_a, P)) @ 2"
-    expect: [{P: left_tray}]
-  - query: "at(cup_a, P)"
+  - query: "false_belief(bob, cup_d)"
+    expect: no
+  - query: "believes(bob, at(cup_a, P)) @ 1"
     expect: [{P: right_tray}]
   - query: "believes(alice, believes(bob, at(cup_a, P)))"
-    expect: [{P: left_tray}]
+    expect: [{P: right_tray}]

@@ -7,8 +7,8 @@ description: >
 # Derivation. t=0: both in the room: every chain held(marble,sally). Step 0 put basket: both.
 # Step 1 exit(sally,room): both -> out(sally). Step 2 take(anne,marble): anne, and sally by the
 # saw fact -> [sally], [anne,sally], [sally,anne] held(marble,anne). Step 3 put box: anne
-# alone. Step 4 enter(sally,room): look-around for chains of {sally,anne}: anne's hands, class
-# blue marble: B = {marble}, S = {} -> retract; nothing open. n = 5.
+# alone. Step 4 enter(sally,room): look-around for chains of {sally,anne}: anne's hands: the
+# marble believed there, nothing like it -> retract; nothing open. n = 5.
 agents: [sally, anne]
 rooms: [room]
 places:

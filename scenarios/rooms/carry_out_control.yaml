@@ -4,7 +4,7 @@ description: >
   Anne's hands (her belief is kept) and then sees it put in the drawer: no false belief.
 # Derivation. Steps 0-1 as in carry_out.yaml. Step 2 exit(sally,room1). Step 3 enter(anne,room2).
 # Step 4 enter(sally,room2): sally, anne witness; look-around for chains of {sally,anne}: anne's
-# hands hold the marble, B = {marble} -> kept. Step 5 put(anne,marble,drawer): both witness ->
+# hands hold the marble, as believed -> confirm. Step 5 put(anne,marble,drawer): both witness ->
 # every chain of them at(marble,drawer). n = 6.
 agents: [sally, anne]
 rooms: [room1, room2]

@@ -15,7 +15,7 @@ description: >
 # [cat] in(ben,living); [ben], [ben,cat], [cat,ben] look around: l_table {mug3} learned.
 # Step 7 tell(ben,cat,at(keys,k_cupboard)): ben, cat; listener cat -> [cat], [ben,cat].
 # Step 8 enter(ann,kitchen) (implied exit from the empty hall): [ann] look-around: k_table
-# red mug B = {mug1}, S = {mug2} keep; k_shelf B = {mug2}, S = {mug1} keep; ben believed in the
+# mug1 not there, look-alike mug2 is -> keep; k_shelf: mug2 not there, mug1 is -> keep; ben believed in the
 # kitchen but absent -> no room belief about ben. [ann,ben]: ben is not in the kitchen -> no
 # look-around. Step 9 reach(ann,mug2). n = 10.
 # should_give(ann,O) at 9 and 10: X = mug2 at k_table; ann believes mug2 at k_shelf; the

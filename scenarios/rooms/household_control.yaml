@@ -6,7 +6,7 @@ description: >
 # k_shelf, mug2 k_table, mug2 empty, keys k_cupboard. Step 3 exit(ann,kitchen): ann, ben. Step
 # 4 enter(ann,hall). Step 5 exit(ben,kitchen): ben alone (ann is in the hall). Step 6
 # enter(ben,living), step 7 tell(ben,cat,...) as before. Step 8 enter(ann,kitchen): look-around:
-# k_table B = {mug2}, S = {mug2}; k_shelf B = {mug1}, S = {mug1} -> kept; ben believed in the
+# mug2 on k_table and mug1 on k_shelf, as believed -> confirm; ben believed in the
 # kitchen, absent -> dropped. Step 9 reach(ann,mug2): I = mug2, wanted empty, mug2 is empty ->
 # mug2. n = 10.
 agents: [ann, ben, cat]

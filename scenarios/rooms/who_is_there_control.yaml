@@ -3,8 +3,8 @@ description: >
   As who_is_there.yaml, but the marble starts on an open table: back in the room, Sally sees
   Anne gone and the table empty. Both beliefs are dropped; ignorance, no false belief.
 # Derivation. t=0: look-around: table {marble} learned by every chain of sally/anne. Step 0
-# exit(sally). Steps 1-2 anne takes the
-# marble and leaves. Step 3 enter(sally): table B = {marble}, S = {} -> retract; anne believed
+# exit(sally). Steps 1-2 anne takes the marble and leaves. Step 3 enter(sally): the marble is
+# believed on the table, nothing like it there -> retract; anne believed
 # in the room, absent -> dropped. n = 4.
 agents: [sally, anne]
 rooms: [room]
