@@ -162,62 +162,69 @@ def view_truth(tl: Timeline, cam: Camera, room: int, view: int = 0) -> ViewTruth
                      agent_vis=np.round(a_vis, 4), agent_reason=a_reason, keypoints=kp)
 
 
+def _object_samples(cam: Camera, kind: str, pos_all: np.ndarray) -> tuple[np.ndarray, ...]:
+    """Boxes (N, 4), in-frame (N,), usable / facing samples (N, K) and sample points (N, K, 3).
+
+    Resting objects repeat their position frame after frame, so each distinct position
+    is projected once and the results are gathered back.
+    """
+    pos, inv = np.unique(pos_all, axis=0, return_inverse=True)
+    inv = inv.ravel()
+    uv, depth = cam.project(pos[:, None, :] + bound_points(kind))
+    ubox, uok = _clip_boxes(uv.min(-2), uv.max(-2), cam)
+    uok &= np.all(depth > NEAR, axis=-1)
+    sp, sn = surface_samples(kind)
+    upts = pos[:, None, :] + sp
+    ufacing = np.sum(sn * (cam.centre - upts), -1) > 0
+    suv, sdepth = cam.project(upts)
+    ugood = ufacing & _in_image(suv, sdepth, cam)
+    return ubox[inv], uok[inv], ugood[inv], ufacing[inv], upts[inv]
+
+
+def _object_reasons(tl: Timeline, vis: np.ndarray, ok: np.ndarray, good: np.ndarray, blocked_p: np.ndarray,
+                    place: np.ndarray) -> np.ndarray:
+    """(N,) reason codes of object rows (all in the camera's room)."""
+    reason = np.full(len(vis), VISIBLE, np.int8)
+    n_p = np.sum(good & blocked_p, -1)
+    reason[(vis <= 0)] = np.where(n_p[vis <= 0] >= 1, OCC_PERSON, OCC_FURNITURE)
+    reason[~ok | (good.sum(-1) == 0)] = OUT_OF_FRAME
+    closed = np.array([not p.visible_inside for p in tl.world.places])
+    reason[(place >= 0) & closed[np.clip(place, 0, None)]] = INSIDE_CLOSED
+    return reason
+
+
 def _objects_of_kind(tl: Timeline, cam: Camera, room: int, kind: str, idx: np.ndarray,
                      furniture: tuple, agents: tuple, out: tuple) -> None:
     """Fill the object arrays for objects ``idx`` of one kind (rows in the camera's room only)."""
     bodies, body_place, body_box = furniture
     agent_box, agent_here, cap_box = agents
-    obj_box, obj_vis, obj_reason = out
-    c = cam.centre
     t_r, j_r = np.nonzero(tl.obj_room[:, idx] == room)
     o_r = idx[j_r]
     reason = np.full(len(t_r), VISIBLE, np.int8)
     vis = np.zeros(len(t_r))
     box = np.zeros((len(t_r), 4), np.float32)
     if len(t_r):
-        pos_all = tl.obj_pos[t_r, o_r].astype(np.float64)
-        # resting objects repeat their position: project each distinct position once
-        pos, inv = np.unique(pos_all, axis=0, return_inverse=True)
-        inv = inv.ravel()
-        uv, depth = cam.project(pos[:, None, :] + bound_points(kind))
-        ubox, uok = _clip_boxes(uv.min(-2), uv.max(-2), cam)
-        uok &= np.all(depth > NEAR, axis=-1)
-        sp, sn = surface_samples(kind)
-        upts = pos[:, None, :] + sp
-        ufacing = np.sum(sn * (c - upts), -1) > 0
-        suv, sdepth = cam.project(upts)
-        ugood = ufacing & _in_image(suv, sdepth, cam)
-        box, ok, good, facing = ubox[inv], uok[inv], ugood[inv], ufacing[inv]
-        pts = upts[inv]
+        box, ok, good, facing, pts = _object_samples(cam, kind, tl.obj_pos[t_r, o_r].astype(np.float64))
         place = tl.place_of[t_r, o_r]
         blocked_p = np.zeros(good.shape, bool)
         blocked_f = np.zeros(good.shape, bool)
         r_i, a_i = np.nonzero(ok[:, None] & agent_here[t_r] & _overlap(box[:, None], agent_box[t_r]))
         if len(r_i):
-            bl = _person_blocked(tl, c, pts[r_i], np.stack([t_r[r_i], a_i], 1), cap_box, box[r_i])
+            bl = _person_blocked(tl, cam.centre, pts[r_i], np.stack([t_r[r_i], a_i], 1), cap_box, box[r_i])
             np.logical_or.at(blocked_p, r_i, bl)
         for b in range(len(bodies)):
             r_i = np.flatnonzero(ok & _overlap(box, body_box[b]) & (place != body_place[b]))
             if len(r_i):
-                blocked_f[r_i] |= ray_aabb_blocked(c, pts[r_i], bodies[b])
+                blocked_f[r_i] |= ray_aabb_blocked(cam.centre, pts[r_i], bodies[b])
         vis = (good & ~blocked_p & ~blocked_f).sum(-1) / np.maximum(facing.sum(-1), 1)
-        n_p = np.sum(good & blocked_p, -1)
-        reason[(vis <= 0)] = np.where(n_p[vis <= 0] >= 1, OCC_PERSON, OCC_FURNITURE)
-        reason[~ok | (good.sum(-1) == 0)] = OUT_OF_FRAME
-        closed = np.array([not p.visible_inside for p in tl.world.places])
-        reason[(place >= 0) & closed[np.clip(place, 0, None)]] = INSIDE_CLOSED
+        reason = _object_reasons(tl, vis, ok, good, blocked_p, place)
         vis = np.where(reason == VISIBLE, vis, 0.0)
         keep = (reason == VISIBLE) | ((reason >= INSIDE_CLOSED) & ok)
         box = np.where(keep[:, None], box, 0.0)
-    sub_reason = np.full((tl.n_frames, len(idx)), OTHER_ROOM, np.int8)
-    sub_reason[t_r, j_r] = reason
-    obj_reason[:, idx] = sub_reason
-    sub_vis = np.zeros((tl.n_frames, len(idx)), np.float32)
-    sub_vis[t_r, j_r] = vis
-    obj_vis[:, idx] = sub_vis
-    sub_box = np.zeros((tl.n_frames, len(idx), 4), np.float32)
-    sub_box[t_r, j_r] = box
-    obj_box[:, idx] = sub_box
+    for arr, rows, fill in zip(out, (box, vis, reason), (0.0, 0.0, OTHER_ROOM), strict=True):
+        sub = np.full((tl.n_frames, len(idx), *arr.shape[2:]), fill, arr.dtype)
+        sub[t_r, j_r] = rows
+        arr[:, idx] = sub
 
 
 def _agents_visibility(tl: Timeline, cam: Camera, room: int, furniture: tuple, agents: tuple,

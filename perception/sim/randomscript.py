@@ -71,6 +71,7 @@ class _Gen:
         return sorted(o for o, p in self.at.items() if self.w.place(p).room == room and o in self.active)
 
     def step(self, agent: str) -> None:
+        """Append one valid step for ``agent`` given the state so far."""
         r, rng = self.room[agent], self.rng
         mine = [o for o, a in self.held.items() if a == agent]
         if r is None:
@@ -80,18 +81,27 @@ class _Gen:
             return
         other = next(x.name for x in self.w.rooms if x.name != r)
         if mine:
-            if rng.random() < 0.35:
-                self.steps.append(Step(agent, "goto", room=other))
-                self.room[agent] = other
-                return
-            place = self.free_place(r)
-            if place is None:
-                self.steps.append(Step(agent, "wait", frames=30))
-                return
-            self.steps.append(Step(agent, "put", object=mine[0], place=place))
-            self.at[mine[0]] = place
-            del self.held[mine[0]]
+            self._step_holding(agent, r, other, mine[0])
+        else:
+            self._step_free(agent, r, other)
+
+    def _step_holding(self, agent: str, r: str, other: str, obj: str) -> None:
+        """Carry to the other room (35 %) or put down in this one."""
+        if self.rng.random() < 0.35:
+            self.steps.append(Step(agent, "goto", room=other))
+            self.room[agent] = other
             return
+        place = self.free_place(r)
+        if place is None:
+            self.steps.append(Step(agent, "wait", frames=30))
+            return
+        self.steps.append(Step(agent, "put", object=obj, place=place))
+        self.at[obj] = place
+        del self.held[obj]
+
+    def _step_free(self, agent: str, r: str, other: str) -> None:
+        """Move, take, swap, exit, change rooms or wait."""
+        rng = self.rng
         here = self.objects_in(r)
         u = rng.random()
         if u < 0.3 and here:
