@@ -72,6 +72,9 @@ class FusionConfig:
         Height (metres) given to a carried object.
     reach : float
         Horizontal distance (metres) within which an agent can take or hold an object.
+    max_speed : float
+        Fastest an agent walks, metres per frame: an agent (or a carried object) unseen
+        for k frames may be up to ``max_speed * k`` from its last position.
     birth_score : float
         Minimum detection score of a proposal that starts a new entity.
     confirm_hits : int
@@ -85,7 +88,7 @@ class FusionConfig:
 
     weights: EnergyWeights = field(default_factory=EnergyWeights)
     tau: float = 0.25
-    new_entity_cost: float = 6.0
+    new_entity_cost: float = 12.0
     missed_cost: float = 1.0
     gate: float = 0.3
     agent_gate: float = 1.5
@@ -94,7 +97,8 @@ class FusionConfig:
     surfaces: np.ndarray = field(default_factory=lambda: np.zeros((0, 5)))
     hand_z: float = 1.0
     reach: float = 0.8
-    take_after: int = 2
+    take_after: int = 15
+    max_speed: float = 0.06
     birth_score: float = 0.5
     confirm_hits: int = 3
     transition: np.ndarray = field(default_factory=_default_transition)

@@ -41,9 +41,10 @@ __all__ = ["CostInputs", "ObjectCost", "agent_cost", "object_cost"]
 class CostInputs:
     """What the cost of one frame needs: the rig, the stacked proposals and the entities.
 
-    ``pos`` (N, 3), ``feat`` (N, D) or None, ``attr`` (N, K) and ``holder`` (N,) describe
-    the entities; ``kappa_prev`` (H', 3) and ``kappa`` (H, 3) are agent positions before
-    and after this frame's agent update (H >= H': agents born this frame have no past).
+    ``pos`` (N, 3), ``feat`` (N, D) or None, ``attr`` (N, K), ``holder`` (N,) and
+    ``missing`` (N,) (frames since last seen) describe the entities; ``kappa_prev`` (H', 3)
+    and ``kappa`` (H, 3) are agent positions before and after this frame's agent update
+    (H >= H': agents born this frame have no past).
     """
 
     rig: CameraRig
@@ -54,12 +55,26 @@ class CostInputs:
     holder: np.ndarray
     kappa_prev: np.ndarray
     kappa: np.ndarray
+    missing: np.ndarray
 
 
 def _appearance(feat: np.ndarray | None, feat_tilde: np.ndarray, n: int) -> np.ndarray | None:
     if feat is None or feat_tilde.shape[1] == 0 or n == 0 or feat.shape[1] != feat_tilde.shape[1]:
         return None
     return appearance_energy(feat, feat_tilde)
+
+
+def _beyond_reach(spatial: np.ndarray, missing: np.ndarray, moving: np.ndarray, cfg: FusionConfig):
+    """E_S of entities unseen for k frames, measured to the disc they could have walked.
+
+    Notes
+    -----
+    Deviation from Eq. (15): the last position of an agent (or of an object it carries)
+    unseen for ``k`` frames is stale; it may be anywhere within ``max_speed * k``, so the
+    distance counts only beyond that disc. Seen entities (k = 0) get the paper's E_S.
+    """
+    slack = np.where(moving, cfg.max_speed * missing, 0.0)
+    return np.maximum(spatial - slack[:, None], 0.0)
 
 
 def _finite(e: np.ndarray) -> np.ndarray:
@@ -80,6 +95,7 @@ def agent_cost(x: CostInputs, cfg: FusionConfig):
     n, m = len(x.pos), len(b)
     e_d = detection_energy(b.score)
     spatial = _finite(spatial_energy(x.pos, b.uv, lambda _uv: world))  # f applied once above
+    spatial = _beyond_reach(spatial, x.missing, np.ones(n, dtype=bool), cfg)
     terms = EnergyTerms(
         agent_motion=agent_motion_energy(world, x.pos, cfg.tau),
         appearance=_appearance(x.feat, b.feature, n),

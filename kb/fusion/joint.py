@@ -12,9 +12,9 @@ mean-pooled over views, as in the paper.
 Held-by states: each object pair is scored in both states (free on its support surface,
 or held by the agent nearest the proposal, at hand height), and the assignment keeps
 the cheaper, so seen objects pick up, carry and put down through E_{L_o} and E_ST.
-An object that goes missing where it should be visible (its position projects into a
-view) for ``take_after`` frames while an agent stands within ``reach`` becomes held by
-that agent (``s = j``), the paper's "vanishes at a hand" case; unseen held objects travel
+An object that vanishes where it should be visible (its position projects into a view)
+while an agent stands within ``reach``, and stays missing for ``take_after`` frames,
+becomes held by that agent (``s = j``), the paper's "vanishes at a hand" case; unseen held objects travel
 with their holder, in and out of every view, until a proposal re-identifies them.
 
 This is the fusion skeleton: no visibility reasoning beyond "projects into the image"
@@ -51,6 +51,7 @@ class _Entities:
         self.missing = np.zeros(0, dtype=np.int64)
         self.hits = np.zeros(0, dtype=np.int64)  # frames with at least one proposal
         self.alive = np.zeros(0, dtype=bool)
+        self.taker = np.zeros(0, dtype=np.int64)  # agent near when it vanished (+1), 0 none
 
     def __len__(self) -> int:
         return len(self.pos)
@@ -64,6 +65,7 @@ class _Entities:
         self.missing = np.concatenate([self.missing, np.zeros(len(pos), dtype=np.int64)])
         self.hits = np.concatenate([self.hits, np.ones(len(pos), dtype=np.int64)])
         self.alive = np.concatenate([self.alive, np.ones(len(pos), dtype=bool)])
+        self.taker = np.concatenate([self.taker, np.zeros(len(pos), dtype=np.int64)])
         return first + np.arange(len(pos))
 
     def prune(self, confirm_hits: int) -> None:
@@ -139,7 +141,7 @@ class JointFusion:
         """Assign one kind's proposals of all views, start new entities; returns the seen mask."""
         ents = self.agents if kind else self.objects
         inputs = CostInputs(self.rig, batch, ents.pos, ents.feat, ents.attr, ents.holder,
-                            kappa_prev, self.agents.pos)  # fmt: skip
+                            kappa_prev, self.agents.pos, ents.missing)  # fmt: skip
         if kind:
             cost, world, new, tolerance = agent_cost(inputs, self.cfg)
             state = world_held = None
@@ -231,20 +233,29 @@ class JointFusion:
         objs.pos[carried, 2] = self.cfg.hand_z
 
     def _take(self, seen: np.ndarray) -> None:
-        """A free object missing where it should be visible, next to an agent, becomes held."""
+        """An object that vanishes where it should be visible, next to an agent, becomes held.
+
+        The agent within ``reach`` when the object first goes missing is its taker; if the
+        object is still missing ``take_after`` frames later it is held by that agent (a
+        person passing in front of it hides it only briefly).
+        """
         objs, agents = self.objects, self.agents
-        cand = (objs.holder == 0) & ~seen & (objs.missing >= self.cfg.take_after) & objs.alive
-        if len(agents) == 0 or not cand.any():
+        taker = objs.taker
+        taker[seen | (objs.holder > 0)] = 0
+        vanished = (objs.holder == 0) & ~seen & (objs.missing == 1) & objs.alive
+        if len(agents) and vanished.any():
+            vanished &= self.rig.visible(objs.pos).any(axis=0)
+            dist = np.linalg.norm(objs.pos[:, None, :2] - agents.pos[None, :, :2], axis=2)
+            nearest = dist.argmin(axis=1)
+            near = dist[np.arange(len(objs)), nearest] <= self.cfg.reach
+            taker[vanished & near] = nearest[vanished & near] + 1
+        take = (taker > 0) & (objs.missing >= self.cfg.take_after) & (objs.holder == 0)
+        if not take.any():
             return
-        cand &= self.rig.visible(objs.pos).any(axis=0)
-        dist = np.linalg.norm(objs.pos[:, None, :2] - agents.pos[None, :, :2], axis=2)
-        nearest = dist.argmin(axis=1)
-        take = cand & (dist[np.arange(len(objs)), nearest] <= self.cfg.reach)
-        objs.holder[take] = nearest[take] + 1
-        objs.pos[take, :2] = agents.pos[nearest[take], :2]
+        objs.holder[take] = taker[take]
+        objs.pos[take, :2] = agents.pos[taker[take] - 1, :2]
         objs.pos[take, 2] = self.cfg.hand_z
-        if take.any():
-            log.debug("objects %s taken by agents %s", np.flatnonzero(take), nearest[take])
+        log.debug("objects %s taken by agents %s", np.flatnonzero(take), taker[take] - 1)
 
     def confirmed(self) -> tuple[int, int]:
         """Numbers of objects and agents seen in at least ``confirm_hits`` frames."""
