@@ -21,6 +21,8 @@ rules_option = click.option("--rules", "rules", multiple=True, metavar="FILE",
                             help="Extra rule file (.lp) on top of the core rules; repeatable.")
 scripts_option = click.option("--allow-scripts", is_flag=True,
                               help="Allow #script blocks in rule files (they run arbitrary code).")
+timeout_option = click.option("--timeout", default=60.0, show_default=True, metavar="SECONDS",
+                              help="Time limit for solving.")
 
 
 def _print_answers(kb: KB, query: str, as_json: bool, explain: bool) -> None:
@@ -45,15 +47,17 @@ def _print_answers(kb: KB, query: str, as_json: bool, explain: bool) -> None:
 @click.argument("query")
 @rules_option
 @scripts_option
+@timeout_option
 @click.option("--json", "as_json", is_flag=True, help="Answers as one JSON object.")
-def query(scenario: str, query: str, rules: tuple[str, ...], allow_scripts: bool, as_json: bool) -> None:
+def query(scenario: str, query: str, rules: tuple[str, ...], allow_scripts: bool, timeout: float,
+          as_json: bool) -> None:
     """Answer QUERY over SCENARIO.
 
     \b
     $ beliefkb query scenarios/classic/sally_anne.yaml 'believes(sally, at(marble, P))'
     P = basket
     """
-    kb = KB.from_scenario(scenario, rules, allow_scripts=allow_scripts)
+    kb = KB.from_scenario(scenario, rules, allow_scripts=allow_scripts, timeout=timeout)
     _print_answers(kb, query, as_json, explain=False)
 
 
@@ -62,7 +66,8 @@ def query(scenario: str, query: str, rules: tuple[str, ...], allow_scripts: bool
 @click.argument("query")
 @rules_option
 @scripts_option
-def explain(scenario: str, query: str, rules: tuple[str, ...], allow_scripts: bool) -> None:
+@timeout_option
+def explain(scenario: str, query: str, rules: tuple[str, ...], allow_scripts: bool, timeout: float) -> None:
     """Answer QUERY over SCENARIO with the observations each answer rests on.
 
     \b
@@ -70,7 +75,7 @@ def explain(scenario: str, query: str, rules: tuple[str, ...], allow_scripts: bo
     P = basket
       because: sally saw put(sally,marble,basket) at step 0. missed: ...
     """
-    kb = KB.from_scenario(scenario, rules, allow_scripts=allow_scripts)
+    kb = KB.from_scenario(scenario, rules, allow_scripts=allow_scripts, timeout=timeout)
     _print_answers(kb, query, as_json=False, explain=True)
 
 
@@ -78,7 +83,8 @@ def explain(scenario: str, query: str, rules: tuple[str, ...], allow_scripts: bo
 @click.argument("directory", type=click.Path())
 @rules_option
 @scripts_option
-def suite(directory: str, rules: tuple[str, ...], allow_scripts: bool) -> None:
+@timeout_option
+def suite(directory: str, rules: tuple[str, ...], allow_scripts: bool, timeout: float) -> None:
     """Run every scenario file under DIRECTORY as a test case; exit 1 on any failure.
 
     \b
@@ -91,7 +97,7 @@ def suite(directory: str, rules: tuple[str, ...], allow_scripts: bool) -> None:
 
     passed = failed = 0
     for path in scenario_files(directory):
-        result = run_case(path, rules, allow_scripts=allow_scripts)
+        result = run_case(path, rules, allow_scripts=allow_scripts, timeout=timeout)
         click.echo(f"{'PASS' if result.passed else 'FAIL'} {path} ({result.queries} queries)")
         for diff in result.diffs:
             click.echo(f"  {diff}")
@@ -133,7 +139,9 @@ def demo() -> None:
 @click.option("--kb", "kb_file", type=click.Path(), help="Also save the KB as JSON to FILE.")
 @rules_option
 @scripts_option
-def graph(scenario: str, out: str, kb_file: str | None, rules: tuple[str, ...], allow_scripts: bool) -> None:
+@timeout_option
+def graph(scenario: str, out: str, kb_file: str | None, rules: tuple[str, ...], allow_scripts: bool,
+          timeout: float) -> None:
     """Draw reality and each agent's belief over time as an HTML page (and save the KB).
 
     \b
@@ -143,7 +151,7 @@ def graph(scenario: str, out: str, kb_file: str | None, rules: tuple[str, ...], 
     from kb.persist import write_atomic
     from queries.picture import timeline_html
 
-    kb = KB.from_scenario(scenario, rules, allow_scripts=allow_scripts)
+    kb = KB.from_scenario(scenario, rules, allow_scripts=allow_scripts, timeout=timeout)
     events = [(e.time, str(e.term)) for e in kb.scenario.events]
     write_atomic(out, timeline_html(kb.graph(), events))
     click.echo(f"wrote {out}")

@@ -37,10 +37,11 @@ def _fmt(answers: set[tuple[tuple[str, str], ...]]) -> str:
     return ", ".join("{" + ", ".join(f"{k}: {v}" for k, v in a) + "}" for a in sorted(answers))
 
 
-def run_case(path: str | Path, rules: tuple = (), *, allow_scripts: bool = False) -> CaseResult:
+def run_case(path: str | Path, rules: tuple = (), *, allow_scripts: bool = False,
+             timeout: float = 60.0) -> CaseResult:
     """Solve one scenario once and compare every query with its expectation."""
     try:
-        kb = KB.from_scenario(path, rules, allow_scripts=allow_scripts)
+        kb = KB.from_scenario(path, rules, allow_scripts=allow_scripts, timeout=timeout)
         queries = [q for q in kb.scenario.queries if q.expect is not None]
         results = kb.ask_many([q.text for q in queries], explain=False)
     except BeliefKBError as err:
@@ -54,6 +55,6 @@ def run_case(path: str | Path, rules: tuple = (), *, allow_scripts: bool = False
     expected_failures = kb.scenario.expect_failures
     if expected_failures is not None:
         got_f = sorted(f[0] for f in kb.failures)
-        if got_f != sorted(expected_failures.__iter__()):
+        if got_f != sorted(expected_failures):
             diffs.append(f"{path}: expect_failures\n    expected: {sorted(expected_failures)}\n    got:      {got_f}")
     return CaseResult(str(path), not diffs, len(queries), tuple(diffs))

@@ -49,10 +49,9 @@ touched(C,K,T) :- bnew(C,F,T,_), key(F,K).
 touched(C,K,T) :- bclear(C,K,T).
 % Mid beliefs (before observation): the new values, and the carried ones of keys
 % nothing touched. Where the chain observes nothing, they are its beliefs (bv/4) at once.
-pre(C,K,F,T) :- bnew(C,F,T,_), key(F,K).
-pre(C,K,unknown,T) :- bclear(C,K,T).
-pre(C,K,V,T) :- bprev(C,T,L), bv(C,K,V,L), not touched(C,K,T).
-mid(C,K,V,T) :- pre(C,K,V,T), observing(C,T).
+mid(C,K,F,T) :- bnew(C,F,T,_), key(F,K), observing(C,T).
+mid(C,K,unknown,T) :- bclear(C,K,T), observing(C,T).
+mid(C,K,V,T) :- bprev(C,T,L), bv(C,K,V,L), not touched(C,K,T), observing(C,T).
 mid(C,K,V,0) :- init_mid(C,K,V).
 
 % --- stage 3: observation against the real state --------------------------------
@@ -84,7 +83,9 @@ unseen(C,O,T) :- free(C,O,T), not seen_obj(C,O,T).
 seen_obj(C,O,T) :- seen_at(C,O,_,T).
 
 % --- beliefs at each point: bv(C,Key,Value,T), Value a fluent or unknown ------------
-bv(C,K,V,T) :- pre(C,K,V,T), not observing(C,T).
+bv(C,K,F,T) :- bnew(C,F,T,_), key(F,K), not observing(C,T).
+bv(C,K,unknown,T) :- bclear(C,K,T), not observing(C,T).
+bv(C,K,V,T) :- bprev(C,T,L), bv(C,K,V,L), not touched(C,K,T), not observing(C,T).
 % Locations, when observing.
 bv(C,loc(O),F,T) :- confirmed(C,O,T), mid(C,loc(O),F,T).
 bv(C,loc(O),F,T) :- kept_lookalike(C,O,_,T), mid(C,loc(O),F,T).

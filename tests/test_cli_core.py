@@ -97,3 +97,13 @@ def test_inconsistent_rules_are_reported(script_runner, tmp_path):
     result = script_runner.run(["beliefkb", "query", SALLY, "at(marble,P)", "--rules", str(rules)])
     assert result.returncode == 2
     assert "no answer set: the rules are inconsistent for this scenario (see constraints in" in result.stderr
+
+
+def test_solving_time_limit_gives_a_clear_message(script_runner, tmp_path):
+    rules = tmp_path / "pigeons.lp"
+    rules.write_text("pig(1..13). hole(1..12).\n{ h(P,H) : hole(H) } = 1 :- pig(P).\n"
+                     ":- h(P1,H), h(P2,H), P1 < P2.\n")
+    result = script_runner.run(["beliefkb", "query", SALLY, "at(marble,P)", "--rules", str(rules),
+                                "--timeout", "0.5"])
+    assert result.returncode == 2
+    assert "solving did not finish within 0.5 s; raise the limit with --timeout" in result.stderr
