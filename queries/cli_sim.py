@@ -9,6 +9,7 @@ from __future__ import annotations
 import json
 import logging
 import sys
+import typing
 from pathlib import Path
 
 import click
@@ -19,10 +20,11 @@ COMMANDS: list[click.Command] = []
 BENCH_COMMANDS: list[click.Command] = []
 
 
-def _progress(n: int, label: str, hide: bool):  # type: ignore[no-untyped-def]
+def _progress(n: int, label: str, hide: bool) -> click._termui_impl.ProgressBar[int]:
     """A click progress bar on stderr, silent when hidden or stderr is not a terminal."""
     show = not hide and sys.stderr.isatty()
-    return click.progressbar(length=n, label=label, file=sys.stderr if show else _Null())
+    out = sys.stderr if show else typing.cast(typing.TextIO, _Null())
+    return click.progressbar(length=n, label=label, file=out)
 
 
 class _Null:
@@ -160,7 +162,7 @@ def script_cmd(seed: int, frames: int, paper: str | None) -> None:
     name: random_3
     description: random scene, seed ...
     """
-    import yaml
+    import yaml  # type: ignore[import-untyped]
 
     from perception.sim.randomscript import random_script
     from perception.sim.scene import paper_script
