@@ -127,3 +127,16 @@ def test_bad_files_name_the_problem(tmp_path: Path) -> None:
     (tmp_path / "p.json").write_text('[{"image_id": "000001.png", "keypoints": [1, 2], "score": 1}]')
     with pytest.raises(PerceptionInputError, match="expected 51"):
         read_alphapose(tmp_path / "p.json")
+
+
+@pytest.mark.parametrize("name", ["fig1_sally_anne", "fig5_milk_unseen", "random"])
+def test_script_yaml_round_trip(tmp_path: Path, name: str) -> None:
+    import yaml
+
+    from perception.sim import paper_script
+    from perception.sim.randomscript import random_script
+    from perception.sim.script import load_script, script_to_dict
+
+    script = random_script(4, frames=900) if name == "random" else paper_script(name)
+    (tmp_path / "s.yaml").write_text(yaml.safe_dump(script_to_dict(script), sort_keys=False))
+    assert load_script(tmp_path / "s.yaml") == script
