@@ -48,7 +48,10 @@ class FusionConfig:
     weights : EnergyWeights
         Weights of the energy terms.
     tau : float
-        Speed threshold of E_L, metres per frame.
+        Speed threshold of E_{L_h} (agents), metres per frame.
+    tau_object : float
+        Speed threshold of E_{L_o} (objects), metres per frame: a free object should
+        not move; a held one should move with its holder.
     new_entity_cost : float
         Energy of explaining a proposal by a new entity (birth), added to its E_D.
     missed_cost : float
@@ -88,6 +91,7 @@ class FusionConfig:
 
     weights: EnergyWeights = field(default_factory=EnergyWeights)
     tau: float = 0.25
+    tau_object: float = 0.25
     new_entity_cost: float = 12.0
     missed_cost: float = 1.0
     gate: float = 0.3

@@ -134,7 +134,7 @@ def _option(x: CostInputs, cfg: FusionConfig, world: np.ndarray, s_next: np.ndar
         spatial_energy(expected, x.batch.uv, lambda _uv: world)
     )  # f applied by caller
     terms = EnergyTerms(
-        motion=motion_energy(world, x.pos, x.holder, x.kappa, kappa_prev, cfg.tau),
+        motion=motion_energy(world, x.pos, x.holder, x.kappa, kappa_prev, cfg.tau_object),
         transition=transition_energy(s_next, x.holder, cfg.transition),
         appearance=shared.appearance, spatial=spatial, attribute=shared.attribute,
         detection=shared.detection, classification=shared.classification,
