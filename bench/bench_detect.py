@@ -4,6 +4,8 @@ Usage (from the source tree)::
 
     python bench/bench_detect.py                 # hand-drawn frames (tests/perception/synthetic.py)
     python bench/bench_detect.py --view cam0.avi # any video or image folder, e.g. rendered frames
+    python bench/bench_detect.py --sim           # speed on rendered simulator frames
+    python bench/bench_detect.py --quality       # precision / recall / attributes on the test scenes
 
 Prints one JSON object; results are recorded in docs/performance.md.
 """
@@ -38,20 +40,60 @@ def synthetic_frames(count: int) -> list[np.ndarray]:
     return frames
 
 
+def sim_frames(count: int) -> list[np.ndarray]:
+    """Rendered 640x480 frames of view 0 of test scene 0 (script seed 0), every 5th frame."""
+    from perception.sim.api import build_scene
+    from perception.sim.randomscript import random_script
+    from perception.sim.render import ViewRenderer
+
+    scene = build_scene(random_script(0, frames=2272, name="scene_00"), seed=0)
+    renderer = ViewRenderer(scene.timeline, 0)
+    return [renderer.frame(f) for f in range(0, 5 * count, 5)]
+
+
+def quality(scenes: int, step: int) -> dict:
+    """Detector figures on the dataset scenes of seed 0 (script seeds 0..scenes-1), both backgrounds."""
+    from perception.detect.simeval import evaluate_scene
+    from perception.sim.api import build_scene
+    from perception.sim.randomscript import random_script
+
+    out = {}
+    built = [build_scene(random_script(i, frames=2272, name=f"scene_{i:02d}"), seed=i) for i in range(scenes)]
+    for mode in ("plate", "median"):
+        result = None
+        for scene in built:
+            result = evaluate_scene(scene, step=step, result=result, plate=mode == "plate")
+        out[mode] = result.as_dict()
+    return {"scenes": scenes, "step": step, "views": 4, **out}
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--view", type=Path, help="video file or image folder (default: hand-drawn frames)")
+    parser.add_argument(
+        "--view", type=Path, help="video file or image folder (default: hand-drawn frames)"
+    )
     parser.add_argument("--frames", type=int, default=300)
-    parser.add_argument("--threads", type=int, default=1, help="OpenCV threads (default 1: per-core figure)")
+    parser.add_argument(
+        "--threads", type=int, default=1, help="OpenCV threads (default 1: per-core figure)"
+    )
+    parser.add_argument("--sim", action="store_true", help="time on rendered simulator frames")
+    parser.add_argument("--quality", action="store_true", help="measure against the simulator ground truth")
+    parser.add_argument("--scenes", type=int, default=8)
+    parser.add_argument("--step", type=int, default=20)
     args = parser.parse_args()
     cv2.setNumThreads(args.threads)
+    if args.quality:
+        print(json.dumps(quality(args.scenes, args.step), sort_keys=True))
+        return
 
     from perception.detect import BackgroundModel, BuiltinDetector
     from perception.detect.timing import time_detector
     from perception.readers import open_view
 
     start = time.perf_counter()
-    if args.view is None:
+    if args.sim:
+        frames, source, read_s = sim_frames(args.frames), "simulator render, scene_00 view 0", 0.0
+    elif args.view is None:
         frames, source = synthetic_frames(args.frames), "hand-drawn (tests/perception/synthetic.py)"
         read_s = 0.0
     else:
@@ -61,7 +103,9 @@ def main() -> None:
     step = max(1, len(frames) // 25)
     detector = BuiltinDetector(BackgroundModel.from_frames(frames[::step]))
     timing = time_detector(detector, frames, read_s=read_s)
-    print(json.dumps({"source": source, "threads": args.threads, **timing.as_dict()}, sort_keys=True))
+    print(
+        json.dumps({"source": source, "threads": args.threads, **timing.as_dict()}, sort_keys=True)
+    )
 
 
 if __name__ == "__main__":

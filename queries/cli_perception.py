@@ -118,7 +118,7 @@ def bench_detect(view: Path, frames: int, as_json: bool) -> None:
 
     \b
     $ beliefkb bench detect cam0.avi --frames 300
-    300 frames 640x480: detect 2.10 s (142.9 frames/s), read 0.41 s
+    300 frames 640x480: detect 2.10 s (142.9 frames/s wall, 150.2 per CPU second), read 0.41 s
     """
     import json
     import time
@@ -142,7 +142,8 @@ def bench_detect(view: Path, frames: int, as_json: bool) -> None:
         click.echo(json.dumps(timing.as_dict(), sort_keys=True))
     else:
         click.echo(f"{timing.frames} frames {timing.width}x{timing.height}: detect {timing.detect_s:.2f} s "
-                   f"({timing.fps:.1f} frames/s), read {timing.read_s:.2f} s")
+                   f"({timing.fps:.1f} frames/s wall, {timing.cpu_fps:.1f} per CPU second), "
+                   f"read {timing.read_s:.2f} s")
 
 
 COMMANDS.append(perception)

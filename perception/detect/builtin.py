@@ -33,12 +33,14 @@ from perception.detect.colour import (
     hsv_histogram,
     weak_mask,
 )
-from perception.detect.material import MaterialModel
+from perception.detect.material import MaterialModel, material_features
 from perception.detect.people import silhouette_keypoints, split_people
 from perception.onnx.nms import nms
 from perception.records import Detection, Pose
 
 log = logging.getLogger(__name__)
+
+_SPECK = cv2.getStructuringElement(cv2.MORPH_RECT, (2, 2))
 
 __all__ = ["BuiltinDetector", "BuiltinParams", "FrameResult"]
 
@@ -76,11 +78,18 @@ class FrameResult:
 
 @dataclass(frozen=True, slots=True)
 class _Candidate:
+    """A cup candidate; ``hsv_roi`` and ``blob`` are kept for the attributes computed last."""
+
     box: tuple[int, int, int, int]
     score: float
     colour: dict[str, float]
-    material: dict[str, float]
-    feature: np.ndarray
+    name: str
+    hsv_roi: np.ndarray
+    blob: np.ndarray
+
+    @property
+    def material_features(self) -> np.ndarray:
+        return material_features(self.hsv_roi, self.blob)
 
 
 def _drop_contained(cups: list[_Candidate], share: float) -> list[_Candidate]:
@@ -118,8 +127,7 @@ class BuiltinDetector:
         fg = self.background.foreground(image) if self.background is not None else None
         people = self._people(fg, hsv, view, frame) if fg is not None else []
         cups = [c for c in self._cups(image, hsv) if self._plausible_cup(c, people, fg)]
-        detections = [Detection(view, frame, tuple(map(float, c.box)), c.score, "cup",
-                                {"colour": c.colour, "material": c.material}, c.feature) for c in cups]
+        detections = [self._cup_detection(c, view, frame) for c in cups]
         detections += [d for d, _ in people]
         return FrameResult(tuple(detections), tuple(p for _, p in people))
 
@@ -127,6 +135,7 @@ class BuiltinDetector:
         p = self.params
         found: list[_Candidate] = []
         for name, mask in colour_masks(hsv, p.colour).items():
+            mask = cv2.morphologyEx(mask, cv2.MORPH_OPEN, _SPECK)  # sensor-noise specks and 1 px outlines
             contours, _ = cv2.findContours(mask, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
             for contour in contours:
                 x, y, w, h = cv2.boundingRect(contour)
@@ -166,25 +175,35 @@ class BuiltinDetector:
             return None
         box = (x0 + bx, y0 + by, w, h)
         lab = cv2.cvtColor(image[y0:y1, x0:x1], cv2.COLOR_BGR2Lab)
-        inside, ring = lab[blob > 0], lab[blob == 0]
-        if len(ring) == 0:
+        ring_mask = cv2.bitwise_not(blob)
+        if not cv2.countNonZero(ring_mask):
             return None
-        contrast = float(np.linalg.norm(inside.mean(axis=0) - ring.mean(axis=0)))
+        inner = np.array(cv2.mean(lab, mask=blob)[:3])
+        contrast = float(np.linalg.norm(inner - np.array(cv2.mean(lab, mask=ring_mask)[:3])))
         if contrast < self.params.min_contrast:
             return None
-        colour = colour_probabilities(inside, self.params.colour.sigma)
+        inside = lab[blob > 0]
+        colour = colour_probabilities(inside[:: max(1, len(inside) // 96)], self.params.colour.sigma)
         if self.params.colour_agree and max(colour, key=colour.get) != name:
             return None  # the pixels as a whole are closer to another colour (shadows, dark clothes)
         score = float(np.clip(0.25 + 0.45 * colour[name] + 0.3 * min(1.0, contrast / 40.0), 0.0, 1.0))
-        material = self.material.probabilities(hsv_roi, blob)
-        return _Candidate(box, score, colour, material, hsv_histogram(hsv_roi, blob, self.params.hist_bins))
+        return _Candidate(box, score, colour, name, hsv_roi, blob)
+
+    def _cup_detection(self, c: _Candidate, view: int, frame: int) -> Detection:
+        """The record of an accepted candidate: material probabilities and feature computed here."""
+        material = self.material.from_features(c.material_features, c.name)
+        feature = hsv_histogram(c.hsv_roi, c.blob, self.params.hist_bins)
+        return Detection(view, frame, tuple(map(float, c.box)), c.score, "cup",
+                         {"colour": c.colour, "material": material}, feature)
 
     def _grow(self, seed: np.ndarray, hsv_roi: np.ndarray, name: str, seed_area: int) -> np.ndarray:
         """Hysteresis: the seed plus weak-colour pixels connected to it, unless that is > ``grow_max`` x the seed."""
         weak = weak_mask(hsv_roi, name, self.params.colour) | seed
-        _, labels = cv2.connectedComponents(weak, connectivity=8)
-        touched = np.unique(labels[seed > 0])
-        grown = np.isin(labels, touched[touched > 0]).astype(np.uint8) * 255
+        n, labels = cv2.connectedComponents(weak, connectivity=8)
+        lut = np.zeros(n, np.uint8)
+        lut[labels[seed > 0]] = 255
+        lut[0] = 0
+        grown = lut[labels]
         return seed if cv2.countNonZero(grown) > self.params.grow_max * seed_area else grown
 
     def _plausible_cup(self, cup: _Candidate, people: list[tuple[Detection, Pose]], fg: np.ndarray | None) -> bool:

@@ -1,17 +1,18 @@
 """Material probabilities (plastic, paper, ceramic) of a cup from its pixels.
 
-Three statistics of the cup's pixels, all in HSV: the fraction of specular
-highlights (bright, unsaturated pixels: glazed ceramic and glossy plastic shine),
-the texture energy (standard deviation of V after removing the smooth shading:
-paper is fibrous), and the mean saturation. A nearest-centroid model with a
-softmax turns them into probabilities. Without fitted centroids the model is
-uninformative (uniform probabilities): :meth:`MaterialModel.fit` learns the
-centroids from labelled cups.
+Seven statistics of the cup's pixels (:func:`material_features`) and a
+nearest-centroid softmax, with one set of centroids per detected colour (a
+black ceramic cup and a white one shine differently). The centroids shipped in
+``material_fit.json`` were fitted on the simulator's renders of two tuning
+scenes (``bench/fit_material.py``); they mean nothing for other imagery, where
+:meth:`MaterialModel.uniform` (no information) or a refit is the honest choice.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import json
+from dataclasses import dataclass, field
+from importlib import resources
 
 import cv2
 import numpy as np
@@ -19,55 +20,104 @@ import numpy as np
 __all__ = ["MATERIALS", "MaterialModel", "material_features"]
 
 MATERIALS: tuple[str, ...] = ("plastic", "paper", "ceramic")
+N_FEATURES = 7
 
 
 def material_features(hsv_roi: np.ndarray, mask: np.ndarray) -> np.ndarray:
-    """(h, w, 3) HSV crop and its (h, w) uint8 mask -> (3,) float32 features.
+    """(h, w, 3) HSV crop and its (h, w) uint8 mask -> (7,) float32 features, all about 0..1.
 
-    [highlight fraction, texture std of V (0..1), mean saturation (0..1)].
+    [highlight fraction, texture std of V, mean saturation, V range (90th - 10th
+    percentile: glossy shading is strong, matte flat), saturation std (a paper
+    sleeve band of another tone), box aspect h / w / 3 (a ceramic handle widens
+    the box), taper: mask width in the top third over the bottom third / 2
+    (paper cups widen upwards)].
     """
     inside = mask > 0
     if not inside.any():
-        return np.zeros(3, np.float32)
+        return np.zeros(N_FEATURES, np.float32)
     v = hsv_roi[:, :, 2].astype(np.float32)
     smooth = cv2.blur(v, (3, 3))
     sat = hsv_roi[:, :, 1][inside].astype(np.float32)
     vals = v[inside]
     highlight = float(np.mean((vals > 0.92 * max(vals.max(), 1.0)) & (sat < 60)))
     texture = float(np.std((v - smooth)[inside])) / 255.0
-    return np.array([highlight, texture, float(sat.mean()) / 255.0], np.float32)
+    lo, hi = np.percentile(vals, [10, 90])
+    rows = np.flatnonzero(inside.any(axis=1))
+    cols = np.flatnonzero(inside.any(axis=0))
+    h, w = rows[-1] - rows[0] + 1, cols[-1] - cols[0] + 1
+    third = max(1, h // 3)
+    top = inside[rows[0]:rows[0] + third].sum(axis=1).mean()
+    bottom = inside[rows[-1] - third + 1:rows[-1] + 1].sum(axis=1).mean()
+    return np.array([highlight, texture, float(sat.mean()) / 255.0, float(hi - lo) / 255.0,
+                     float(sat.std()) / 255.0, h / w / 3.0, float(top / max(bottom, 1.0)) / 2.0], np.float32)
 
 
 @dataclass(frozen=True, slots=True)
 class MaterialModel:
-    """Nearest-centroid material classifier: (M, 3) centroids, (3,) feature scales, temperature."""
+    """Nearest-centroid classifier: per colour key an (M, F) centroid array; (F,) scales.
 
-    centroids: np.ndarray | None
-    scales: np.ndarray
+    Key ``"*"`` serves colours without their own centroids. No centroids at all
+    means uniform probabilities.
+    """
+
+    centroids: dict[str, np.ndarray] = field(default_factory=dict)
+    scales: np.ndarray = field(default_factory=lambda: np.ones(N_FEATURES, np.float32))
     temperature: float = 1.0
+    source: str = "uniform"
+
+    @classmethod
+    def uniform(cls) -> MaterialModel:
+        """The uninformative model."""
+        return cls()
 
     @classmethod
     def default(cls) -> MaterialModel:
-        """The uninformative model (uniform probabilities)."""
-        return cls(None, np.ones(3, np.float32))
+        """The centroids shipped with beliefkb (fitted on simulator renders, see module docstring)."""
+        text = resources.files("perception.detect").joinpath("material_fit.json").read_text(encoding="utf-8")
+        return cls.from_json(text)
 
     @classmethod
-    def fit(cls, features: np.ndarray, labels: list[str], temperature: float = 1.0) -> MaterialModel:
-        """Centroids from (N, 3) features of cups labelled with :data:`MATERIALS` names."""
+    def from_json(cls, text: str) -> MaterialModel:
+        data = json.loads(text)
+        return cls({k: np.asarray(v, np.float32) for k, v in data["centroids"].items()},
+                   np.asarray(data["scales"], np.float32), float(data["temperature"]), data["source"])
+
+    def to_json(self) -> str:
+        return json.dumps({"source": self.source, "temperature": self.temperature,
+                           "scales": [round(float(v), 6) for v in self.scales],
+                           "centroids": {k: [[round(float(x), 6) for x in row] for row in v]
+                                         for k, v in sorted(self.centroids.items())}}, indent=1, sort_keys=True)
+
+    @classmethod
+    def fit(cls, features: np.ndarray, labels: list[str], colours: list[str] | None = None,
+            temperature: float = 1.0, source: str = "fit") -> MaterialModel:
+        """Centroids from (N, F) features of cups labelled with :data:`MATERIALS` names.
+
+        With ``colours``, one centroid set per colour (plus ``"*"`` over all).
+        """
         labels_arr = np.asarray(labels)
         scales = features.std(axis=0) + 1e-6
-        centroids = np.stack([features[labels_arr == m].mean(axis=0) if (labels_arr == m).any()
-                              else np.full(3, np.inf) for m in MATERIALS])
-        return cls(centroids.astype(np.float32), scales.astype(np.float32), temperature)
 
-    def probabilities(self, hsv_roi: np.ndarray, mask: np.ndarray) -> dict[str, float]:
+        def centroids(rows: np.ndarray) -> np.ndarray:
+            return np.stack([features[rows & (labels_arr == m)].mean(axis=0) if (rows & (labels_arr == m)).any()
+                             else np.full(features.shape[1], np.inf) for m in MATERIALS]).astype(np.float32)
+
+        out = {"*": centroids(np.ones(len(labels_arr), bool))}
+        for colour in sorted(set(colours or [])):
+            out[colour] = centroids(np.asarray(colours) == colour)
+        return cls(out, scales.astype(np.float32), temperature, source)
+
+    def probabilities(self, hsv_roi: np.ndarray, mask: np.ndarray, colour: str = "*") -> dict[str, float]:
         """Probability per material for one cup crop."""
-        if self.centroids is None:
+        return self.from_features(material_features(hsv_roi, mask), colour)
+
+    def from_features(self, f: np.ndarray, colour: str = "*") -> dict[str, float]:
+        """Probability per material for one (F,) feature vector of a cup of ``colour``."""
+        centroids = self.centroids.get(colour, self.centroids.get("*"))
+        if centroids is None:
             return {m: 1.0 / len(MATERIALS) for m in MATERIALS}
-        f = material_features(hsv_roi, mask)
-        d2 = (((self.centroids - f) / self.scales) ** 2).sum(axis=1)
-        logits = -d2 / (2.0 * self.temperature)
-        logits = np.where(np.isfinite(logits), logits, -np.inf)
+        d2 = (((centroids - f) / self.scales) ** 2).sum(axis=1)
+        logits = np.where(np.isfinite(d2), -d2 / (2.0 * self.temperature), -np.inf)
         e = np.exp(logits - logits.max())
         e /= e.sum()
         return {m: float(p) for m, p in zip(MATERIALS, e, strict=True)}

@@ -11,6 +11,8 @@ assume the person faces the camera (their left is the image right).
 
 from __future__ import annotations
 
+from itertools import pairwise
+
 import numpy as np
 
 __all__ = ["silhouette_keypoints", "split_people"]
@@ -91,7 +93,7 @@ def split_people(mask: np.ndarray, min_sep: float = 0.12, min_drop: float = 0.08
              and smooth[c] == smooth[max(0, c - sep):c + sep + 1].max()]
     peaks = [c for i, c in enumerate(peaks) if i == 0 or c - peaks[i - 1] > sep]  # one column per plateau
     cuts = []
-    for a, b in zip(peaks, peaks[1:], strict=False):
+    for a, b in pairwise(peaks):
         valley = a + int(np.argmin(smooth[a:b + 1]))
         if min(smooth[a], smooth[b]) - smooth[valley] >= min_drop * h:
             cuts.append(valley)

@@ -132,3 +132,28 @@ def _add_reach(result: SimEvaluation, scene: Any, view: int, f: int, poses: tupl
         if not truths[g].ignore and _true_reach(keypoints, truths[g].box):
             pose = next(p for p in poses if p.box == people[d].box)
             result.reach_errors.append(reach_angle_error(pose, keypoints))
+
+
+def material_samples(scene: Any, step: int = 20, min_vis: float = 0.5,
+                     params: BuiltinParams | None = None) -> tuple[np.ndarray, list[str], list[str]]:
+    """Material features of detected cups matched to true cups, with true material and colour.
+
+    Renders with the empty-room plate; used to fit :class:`MaterialModel` on tuning scenes.
+    """
+    import cv2
+
+    from perception.detect.evaluate import match_frame
+    from perception.records import Detection
+
+    feats, materials, colours = [], [], []
+    for view in range(len(scene.truths)):
+        for f, image, detector in _frames(scene, view, step, 0, params, plate=True):
+            candidates = detector._cups(image, cv2.cvtColor(image, cv2.COLOR_BGR2HSV))
+            cups = [Detection(view, f, tuple(map(float, c.box)), c.score, "cup") for c in candidates]
+            truths, _ = truth_boxes(scene, view, f, min_vis)
+            for d, g in match_frame(cups, truths):
+                if not truths[g].ignore:
+                    feats.append(candidates[d].material_features)
+                    materials.append(truths[g].attributes["material"])
+                    colours.append(max(candidates[d].colour, key=candidates[d].colour.get))
+    return np.asarray(feats, np.float32).reshape(-1, 7), materials, colours

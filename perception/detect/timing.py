@@ -1,7 +1,10 @@
 """Throughput of the built-in detector on given frames (used by ``beliefkb bench detect``).
 
 Frames are decoded before timing, so the figure is detection alone; decoding is
-timed separately (``read_s``). Timings use ``time.perf_counter`` and a warm-up.
+timed separately (``read_s``). Wall time (``time.perf_counter``) and the process's
+CPU time (``time.process_time``) are both kept: on a shared, loaded machine the
+wall-clock rate understates what one free core does, and the CPU-time rate is
+that per-core figure (OpenCV should run single-threaded for it to be one core).
 """
 
 from __future__ import annotations
@@ -29,17 +32,24 @@ class DetectTiming:
     height: int
     detect_s: float
     read_s: float
+    detect_cpu_s: float = 0.0
 
     @property
     def fps(self) -> float:
-        """Detection frames per second."""
+        """Detection frames per wall-clock second."""
         return self.frames / self.detect_s if self.detect_s > 0 else float("inf")
+
+    @property
+    def cpu_fps(self) -> float:
+        """Detection frames per CPU second of this process."""
+        return self.frames / self.detect_cpu_s if self.detect_cpu_s > 0 else float("inf")
 
     def as_dict(self) -> dict[str, float | int]:
         """JSON-ready figures."""
         return {"frames": self.frames, "width": self.width, "height": self.height,
                 "detect_s": round(self.detect_s, 4), "read_s": round(self.read_s, 4),
-                "detect_fps": round(self.fps, 1),
+                "detect_fps": round(self.fps, 1), "detect_cpu_s": round(self.detect_cpu_s, 4),
+                "detect_cpu_fps": round(self.cpu_fps, 1),
                 "read_fps": round(self.frames / self.read_s, 1) if self.read_s > 0 else None}
 
 
@@ -48,10 +58,10 @@ def time_detector(detector: BuiltinDetector, frames: Sequence[np.ndarray], repea
     """Run ``detector`` over ``frames`` ``repeats`` times after ``warmup`` frames; time it."""
     for image in frames[:warmup]:
         detector.detect(image)
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     for _ in range(repeats):
         for i, image in enumerate(frames):
             detector.detect(image, 0, i)
-    elapsed = time.perf_counter() - start
+    elapsed, cpu = time.perf_counter() - start, time.process_time() - cpu
     h, w = frames[0].shape[:2]
-    return DetectTiming(len(frames) * repeats, w, h, elapsed, read_s)
+    return DetectTiming(len(frames) * repeats, w, h, elapsed, read_s, cpu)

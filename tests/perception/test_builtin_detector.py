@@ -123,7 +123,7 @@ def _material_crop(material, seed):
 
 def test_material_model_default_uniform_and_fit():
     mask = np.full((12, 12), 255, np.uint8)
-    assert MaterialModel.default().probabilities(_material_crop("paper", 0), mask) == pytest.approx(
+    assert MaterialModel.uniform().probabilities(_material_crop("paper", 0), mask) == pytest.approx(
         {"plastic": 1 / 3, "paper": 1 / 3, "ceramic": 1 / 3})
     names = ["plastic", "paper", "ceramic"]
     train = [(m, seed) for seed in range(5) for m in names]
