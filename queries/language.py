@@ -118,6 +118,37 @@ def _convert(node: cast.AST, text: str) -> QTerm:
         "a query is a term of names, variables and nested terms, e.g. believes(sally, at(marble, P))")
 
 
+_VARIABLE = re.compile(r'"(?:[^"\\]|\\.)*"|\b([A-Z_][A-Za-z0-9_\']*)')
+_MARK = "\x00var:"
+
+
+def _fast_term(body: str) -> QTerm | None:
+    """Read a well-formed query term through clingo's term parser (variables as marked
+    strings); None when that parser refuses it, and the AST path reports the error."""
+    def mark(m: re.Match[str]) -> str:
+        return f'"{_MARK}{m.group(1)}"' if m.group(1) else m.group(0)
+
+    try:
+        sym = clingo.parse_term(_VARIABLE.sub(mark, body), logger=lambda _c, _m: None)
+    except RuntimeError:
+        return None
+    return _from_symbol(sym)
+
+
+def _from_symbol(sym: clingo.Symbol) -> QTerm | None:
+    if sym.type == clingo.SymbolType.String:
+        text = sym.string
+        return QTerm("var", text[len(_MARK):]) if text.startswith(_MARK) else QTerm("const", text)
+    if sym.type == clingo.SymbolType.Number:
+        return QTerm("const", str(sym.number))
+    if sym.type != clingo.SymbolType.Function or not sym.name:
+        return None  # tuples and the like: leave them to the AST path
+    args = tuple(_from_symbol(a) for a in sym.arguments)
+    if any(a is None for a in args):
+        return None
+    return QTerm("fn" if args else "const", sym.name, args)  # type: ignore[arg-type]
+
+
 def parse_query(text: str) -> Query:
     """Parse a query; syntax errors name the column.
 
@@ -128,6 +159,9 @@ def parse_query(text: str) -> Query:
     body, when = _split_time(text)
     if not body.strip():
         raise QuerySyntaxError("query column 1: empty query; e.g. believes(sally, at(marble, P))")
+    fast = _fast_term(body)
+    if fast is not None and fast.kind == "fn":
+        return Query(text=text.strip(), term=fast, time=when, variables=tuple(fast.variables()))
     found: list[cast.AST] = []
     errors: list[str] = []
 
