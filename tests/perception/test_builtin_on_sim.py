@@ -1,0 +1,39 @@
+"""Quality floors of the built-in detector on the simulator's rendered frames.
+
+Scene: the paper's Figure 3 script (not one of the tuning scenes, random scripts
+900 and 901), 450 frames, every 30th frame of all four views, empty-room plate
+as background. Measured when written: cups precision 0.86, recall 0.72, colour
+accuracy 1.00, material accuracy 0.57; people precision 0.83, recall 0.85. The
+floors below keep a margin of about 0.1 under those figures.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+pytest.importorskip("perception.sim.render")
+
+
+@pytest.fixture(scope="module")
+def figures():
+    from perception.detect.simeval import evaluate_scene
+    from perception.sim.api import build_scene
+
+    scene = build_scene("fig3_twin_cups", seed=0, frames=450)
+    return evaluate_scene(scene, step=30, plate=True).as_dict()
+
+
+def test_cup_floors(figures):
+    cup = figures["cup"]
+    assert cup["tp"] + cup["fn"] > 200          # enough cups to measure
+    assert cup["precision"] >= 0.75
+    assert cup["recall"] >= 0.60
+    assert cup["colour_accuracy"] >= 0.95
+    assert cup["material_accuracy"] >= 0.45     # always "plastic" (the commonest here) would score 0.39
+
+
+def test_person_floors(figures):
+    person = figures["person"]
+    assert person["tp"] + person["fn"] > 30
+    assert person["precision"] >= 0.70
+    assert person["recall"] >= 0.70
