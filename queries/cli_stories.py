@@ -24,6 +24,7 @@ from queries.stories.answer import (
     benchmark_rules,
     load_rules,
 )
+from queries.stories.batch import answer_batches
 from queries.stories.model import Story
 from queries.stories.scoring import accuracy_by, format_breakdown, is_correct
 
@@ -34,11 +35,13 @@ _INPUT = click.Path(exists=True, dir_okay=False, allow_dash=True)
 
 
 def _solve(stories: Sequence[Story], paths: Sequence[str], hide_progress: bool,
-           explain: str | int | None, jobs: int) -> list[StoryAnswer]:
+           explain: str | int | None, jobs: int, batch: int) -> list[StoryAnswer]:
     """Answer every story (one solve each), with a progress bar on a TTY.
 
     Only the story holding question ``explain`` is solved with explanations (in this
-    process); with ``jobs`` > 1 the others are solved by that many worker processes.
+    process, through the engine); with ``batch`` > 1 the others are grounded ``batch``
+    stories per Control (:mod:`queries.stories.batch`); with ``jobs`` > 1 they are solved by
+    that many worker processes.
     """
     rules = load_rules(paths)
     marked = [any(q.key == explain for q in s.questions) for s in stories]
@@ -46,8 +49,12 @@ def _solve(stories: Sequence[Story], paths: Sequence[str], hide_progress: bool,
         raise click.BadParameter(f"no question {explain!r} in the file", param_hint="--explain")
     show = not hide_progress and sys.stderr.isatty()
     plain = [s for s, m in zip(stories, marked, strict=True) if not m]
-    solved = iter(answer_parallel(plain, paths, jobs) if jobs > 1
-                  else (answer_story(s, rules) for s in plain))
+    if batch > 1:
+        solved = answer_batches(plain, paths, batch, jobs)
+    elif jobs > 1:
+        solved = answer_parallel(plain, paths, jobs)
+    else:
+        solved = (answer_story(s, rules) for s in plain)
     answers: list[StoryAnswer] = []
     with click.progressbar(list(zip(stories, marked, strict=True)), label="stories",
                            file=sys.stderr, hidden=not show) as bar:
@@ -114,8 +121,12 @@ def _rules(benchmark: str, strict: bool, extra: Sequence[str]) -> list[str]:
 @click.option("--hide-progress", is_flag=True, help="No progress bar.")
 @click.option("--jobs", type=click.IntRange(min=1), default=1, show_default=True,
               help="Worker processes solving stories (output order unchanged).")
+@click.option("--batch", type=click.IntRange(min=1), default=1, show_default=True,
+              help="Stories grounded per clingo Control (same answers, much faster; 1: "
+                   "each story through the engine).")
 def tomi(file: str, trace: str | None, extra: tuple[str, ...], strict: bool, skip_unknown: bool,
-         explain: int | None, output_file: str | None, hide_progress: bool, jobs: int) -> None:
+         explain: int | None, output_file: str | None, hide_progress: bool, jobs: int,
+         batch: int) -> None:
     """Answer ToMi questions: one JSON line per question block, in file order (FILE - is stdin).
 
     \b
@@ -130,7 +141,8 @@ def tomi(file: str, trace: str | None, extra: tuple[str, ...], strict: bool, ski
                              traces=read_trace(trace) if trace else None)
     else:
         stories = read_tomi(file, skip_unknown=skip_unknown, trace=trace)
-    answers = _solve(stories, _rules("tomi", strict, extra), hide_progress, explain, jobs)
+    answers = _solve(stories, _rules("tomi", strict, extra), hide_progress, explain, jobs,
+                     batch)
     _write((json.dumps({"story": a.question.key, "question": a.question.text,
                         "answer": a.answer}, sort_keys=True) for a in answers), output_file)
     _report(answers, ["qtype", "story_type"] if trace else ["qtype"],
@@ -149,8 +161,12 @@ def tomi(file: str, trace: str | None, extra: tuple[str, ...], strict: bool, ski
 @click.option("--hide-progress", is_flag=True, help="No progress bar.")
 @click.option("--jobs", type=click.IntRange(min=1), default=1, show_default=True,
               help="Worker processes solving stories (output order unchanged).")
+@click.option("--batch", type=click.IntRange(min=1), default=1, show_default=True,
+              help="Stories grounded per clingo Control (same answers, much faster; 1: "
+                   "each story through the engine).")
 def hitom(file: str, extra: tuple[str, ...], strict: bool, skip_unknown: bool,
-          explain: str | None, output_file: str | None, hide_progress: bool, jobs: int) -> None:
+          explain: str | None, output_file: str | None, hide_progress: bool, jobs: int,
+          batch: int) -> None:
     """Answer Hi-ToM questions: one JSON line per record, in file order (FILE - is stdin).
 
     \b
@@ -164,7 +180,8 @@ def hitom(file: str, extra: tuple[str, ...], strict: bool, skip_unknown: bool,
         stories = parse_hitom(sys.stdin, "<stdin>", skip_unknown=skip_unknown)
     else:
         stories = read_hitom(file, skip_unknown=skip_unknown)
-    answers = _solve(stories, _rules("hitom", strict, extra), hide_progress, explain, jobs)
+    answers = _solve(stories, _rules("hitom", strict, extra), hide_progress, explain, jobs,
+                     batch)
     _write((json.dumps({"id": a.question.key, "answer": a.answer}, sort_keys=True)
             for a in answers), output_file)
     _report(answers, ["order", "condition", "condition_order", "length"], time.perf_counter() - start)

@@ -21,7 +21,7 @@ from queries.stories.model import Story, StoryQuestion
 from rules.loader import RuleFile, load_rule_file, scenario_rule_path
 
 __all__ = ["StoryAnswer", "answer_parallel", "answer_stories", "answer_story", "benchmark_rules",
-           "load_rules"]
+           "load_rules", "rules_once"]
 
 log = logging.getLogger(__name__)
 
@@ -81,13 +81,13 @@ def answer_stories(stories: Iterable[Story], rules: Sequence[RuleFile] = ()
 
 
 @functools.cache
-def _rules_once(paths: tuple[str, ...]) -> tuple[RuleFile, ...]:
+def rules_once(paths: tuple[str, ...]) -> tuple[RuleFile, ...]:
     """The rule files, parsed once per (worker) process."""
     return load_rules(paths)
 
 
 def _answer_in_worker(story: Story, paths: tuple[str, ...]) -> list[StoryAnswer]:
-    return answer_story(story, _rules_once(paths))
+    return answer_story(story, rules_once(paths))
 
 
 def answer_parallel(stories: Sequence[Story], paths: Sequence[str], jobs: int
