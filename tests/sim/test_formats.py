@@ -140,3 +140,21 @@ def test_script_yaml_round_trip(tmp_path: Path, name: str) -> None:
     script = random_script(4, frames=900) if name == "random" else paper_script(name)
     (tmp_path / "s.yaml").write_text(yaml.safe_dump(script_to_dict(script), sort_keys=False))
     assert load_script(tmp_path / "s.yaml") == script
+
+
+def test_world_positions_round_trip(tmp_path: Path, small_scene) -> None:
+    from perception.sim.formats.worldpos import (
+        read_world_positions,
+        world_rows,
+        write_world_positions,
+    )
+
+    rows = world_rows(small_scene)
+    assert len(rows.frame) == small_scene.n_frames * (len(small_scene.world.agents) + len(small_scene.world.objects))
+    write_world_positions(tmp_path / "w.txt", rows)
+    back = read_world_positions(tmp_path / "w.txt")
+    assert np.array_equal(back.frame, rows.frame)
+    assert np.array_equal(back.ids, rows.ids)
+    assert np.array_equal(back.xyz, rows.xyz)
+    write_world_positions(tmp_path / "w2.txt", back)
+    assert filecmp.cmp(tmp_path / "w.txt", tmp_path / "w2.txt", shallow=False)

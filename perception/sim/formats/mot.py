@@ -2,10 +2,11 @@
 
 Rows are comma-separated, frames 1-based as in MOTChallenge (our records are 0-based):
 
-- ``gt.txt``: ``frame, id, x, y, w, h, flag, class, visibility``. ``flag`` is 1 for rows to
-  evaluate, 0 for objects inside a closed container (kept for completeness); classes
+- ``gt.txt``: ``frame, id, x, y, w, h, flag, class, visibility, reason``. ``flag`` is 1 for
+  rows to evaluate, 0 for objects inside a closed container (kept for completeness); classes
   are ``LABELS`` index + 1 (1 person, 2 cup, 3 bowl/cup noodle, 4 box, 5 sports ball);
-  visibility is the visible fraction in [0, 1].
+  visibility is the visible fraction in [0, 1]; the tenth column (which MOTChallenge tools
+  read as unused) is the :data:`perception.sim.groundtruth.REASONS` index.
 - ``det.txt``: ``frame, -1, x, y, w, h, score, -1, -1, -1``.
 
 Ids are global across views (:func:`perception.sim.api.track_id`): agents 1.., objects 101...
@@ -31,7 +32,7 @@ __all__ = ["MotRows", "read_mot", "write_mot_det", "write_mot_gt"]
 class MotRows:
     """Rows of a MOTChallenge file: ``frame`` (N,) int 0-based, ``ids`` (N,) int,
     ``box`` (N, 4) float64, ``conf`` (N,) float64 (score or flag), ``cls`` (N,) int,
-    ``vis`` (N,) float64 (-1 where absent)."""
+    ``vis`` (N,) float64 (-1 where absent), ``reason`` (N,) int (-1 where absent)."""
 
     frame: np.ndarray
     ids: np.ndarray
@@ -39,14 +40,16 @@ class MotRows:
     conf: np.ndarray
     cls: np.ndarray
     vis: np.ndarray
+    reason: np.ndarray
 
     def __len__(self) -> int:
         return len(self.frame)
 
 
 def write_mot_gt(path: str | Path, rows: MotRows) -> None:
-    lines = [f"{f + 1},{i},{b[0]:.2f},{b[1]:.2f},{b[2]:.2f},{b[3]:.2f},{int(c)},{k},{v:.4f}"
-             for f, i, b, c, k, v in zip(rows.frame, rows.ids, rows.box, rows.conf, rows.cls, rows.vis, strict=True)]
+    lines = [f"{f + 1},{i},{b[0]:.2f},{b[1]:.2f},{b[2]:.2f},{b[3]:.2f},{int(c)},{k},{v:.4f},{r}"
+             for f, i, b, c, k, v, r in zip(rows.frame, rows.ids, rows.box, rows.conf, rows.cls, rows.vis, rows.reason,
+                                            strict=True)]
     atomic_write_text(path, "".join(line + "\n" for line in lines))
 
 
@@ -84,4 +87,5 @@ def read_mot(path: str | Path) -> MotRows:
     a = np.asarray(vals, dtype=np.float64).reshape(-1, 10)
     # gt.txt (9 columns: class, visibility) vs det.txt (x, y, z = -1)
     return MotRows(frame=a[:, 0].astype(np.int64) - 1, ids=a[:, 1].astype(np.int64), box=a[:, 2:6].copy(),
-                   conf=a[:, 6].copy(), cls=a[:, 7].astype(np.int64), vis=a[:, 8].copy())
+                   conf=a[:, 6].copy(), cls=a[:, 7].astype(np.int64), vis=a[:, 8].copy(),
+                   reason=a[:, 9].astype(np.int64))
