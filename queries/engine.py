@@ -99,8 +99,9 @@ class KB:
 
     def ask_many(self, queries: list[str] | tuple[str, ...], *, explain: bool = True) -> list[list[Answer]]:
         """Answer several queries from one solve; answers are sorted by their bindings."""
-        parsed = [self._parse(q) for q in queries]
-        times = [self.scenario.horizon if q.time is None else q.time for q in parsed]
+        horizon = self.scenario.horizon
+        parsed = [self._parse(q, horizon) for q in queries]
+        times = [horizon if q.time is None else q.time for q in parsed]
         program = [scenario_facts(self.scenario), SHOW_ANSWERS]
         program += [compile_query(i, q, t) for i, (q, t) in enumerate(zip(parsed, times, strict=True))]
         if explain:
@@ -128,13 +129,13 @@ class KB:
             out.append(answers)
         return out
 
-    def _parse(self, text: str) -> Query:
+    def _parse(self, text: str, horizon: int) -> Query:
         query = parse_query(text)
         check_query(query, self.scenario)
-        if query.time is not None and query.time > self.scenario.horizon:
+        if query.time is not None and query.time > horizon:
             raise QuerySyntaxError(
                 f"query '{text}': time {query.time} is past the end of the scenario "
-                f"(last time point {self.scenario.horizon})")
+                f"(last time point {horizon})")
         return query
 
 

@@ -119,7 +119,7 @@ def _convert(node: cast.AST, text: str) -> QTerm:
 
 
 _VARIABLE = re.compile(r'"(?:[^"\\]|\\.)*"|\b([A-Z_][A-Za-z0-9_\']*)')
-_MARK = "\x00var:"
+_MARK = "?var:"
 
 
 def _fast_term(body: str) -> QTerm | None:
