@@ -57,3 +57,37 @@ def test_visibility_matches_ray_cast(seed: int) -> None:
     assert np.mean(np.abs(gt_a - px_a)) < 0.08
     clear = (px_a == 0) | (px_a > 0.15)
     assert np.mean((gt_a[clear] > 0) == (px_a[clear] > 0)) > 0.95
+
+
+def test_keypoint_visibility_matches_ray_cast() -> None:
+    """Each COCO keypoint flagged visible is the first thing its camera ray meets (exact oracle)."""
+    scene = build_scene(random_script(3, frames=600), seed=3, views=2)
+    w, tl = scene.world, scene.timeline
+    rng = np.random.default_rng(3)
+    agree, total = 0, 0
+    for view in range(2):
+        cam, room = w.cameras[view], w.room_index(w.camera_rooms[view])
+        vt = scene.truths[view]
+        rows = np.argwhere(vt.agent_reason == VISIBLE)
+        for t, a in rows[rng.permutation(len(rows))[:40]]:
+            pts = tl.body[t, a, :17].astype(np.float64)
+            d = pts - cam.centre
+            dist = np.linalg.norm(d, axis=1)
+            d /= dist[:, None]
+            s_occ = np.full(17, np.inf)
+            for b in range(len(w.agents)):
+                if b == a or tl.agent_room[t, b] != room:
+                    continue
+                body = tl.body[t, b].astype(np.float64)
+                for i, j, rad, _ in CAPSULES:
+                    s_occ = np.minimum(s_occ, ray_capsule(cam.centre, d, body[i], body[j], rad))
+            for p in w.places:
+                if p.body is not None:
+                    s_occ = np.minimum(s_occ, ray_box(cam.centre, d, np.asarray(p.body, float)))
+            uv, _ = cam.project(pts)
+            inside = (uv[:, 0] >= 0) & (uv[:, 0] < cam.width) & (uv[:, 1] >= 0) & (uv[:, 1] < cam.height)
+            oracle = inside & (s_occ >= dist - 1e-3)
+            agree += int(np.sum(oracle == (vt.keypoints[t, a, :, 2] > 0)))
+            total += 17
+    assert total >= 17 * 60
+    assert agree / total > 0.995
