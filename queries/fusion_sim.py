@@ -125,16 +125,36 @@ def score_fusion(scene, res: FusionResult) -> dict[str, float]:  # type: ignore[
     }  # fmt: skip
 
 
-def fit_transitions(train_seeds: Sequence[int], frames: int) -> np.ndarray:
-    """E_ST probabilities from the true held-by sequences of training scenes."""
+def _near_runs(held: np.ndarray, near: np.ndarray) -> list[np.ndarray]:
+    """Runs of a (T,) holder sequence over the frames where ``near`` (T,) holds."""
+    edges = np.flatnonzero(np.diff(np.concatenate([[0], near.astype(np.int8), [0]])))
+    return [held[a:b] for a, b in zip(edges[::2], edges[1::2], strict=True) if b - a > 1]
+
+
+def fit_transitions(
+    train_seeds: Sequence[int], frames: int, reach: float | None = None
+) -> np.ndarray:
+    """E_ST probabilities from the true held-by sequences of training scenes.
+
+    With ``reach``, only transitions while some person stands within ``reach`` of the
+    object count: p(s_{t+1} | s_t, a hand is near), the case in which the fusion offers
+    the held state at all.
+    """
     from kb.fusion.config import fit_transition_probabilities
     from perception.sim.randomscript import random_script
     from perception.sim.scene import simulate
 
-    seqs = []
+    seqs: list[np.ndarray] = []
     for seed in train_seeds:
         tl = simulate(random_script(seed, frames=frames), frames=frames)
-        seqs += [tl.held_by[:, o] + 1 for o in range(tl.held_by.shape[1])]
+        pelvis = tl.body[:, :, PELVIS, :2]
+        for o in range(tl.held_by.shape[1]):
+            held = tl.held_by[:, o] + 1
+            if reach is None:
+                seqs.append(held)
+                continue
+            dist = np.linalg.norm(tl.obj_pos[:, o, None, :2] - pelvis, axis=2).min(axis=1)
+            seqs += _near_runs(held, (dist <= reach) | (held > 0))
     return fit_transition_probabilities(seqs)
 
 
