@@ -121,9 +121,9 @@ def _rules(benchmark: str, strict: bool, extra: Sequence[str]) -> list[str]:
 @click.option("--hide-progress", is_flag=True, help="No progress bar.")
 @click.option("--jobs", type=click.IntRange(min=1), default=1, show_default=True,
               help="Worker processes solving stories (output order unchanged).")
-@click.option("--batch", type=click.IntRange(min=1), default=1, show_default=True,
-              help="Stories grounded per clingo Control (same answers, much faster; 1: "
-                   "each story through the engine).")
+@click.option("--batch", type=click.IntRange(min=1), default=200, show_default=True,
+              help="Stories grounded per clingo Control (same answers as one by one; "
+                   "1: each story through the engine's KB).")
 def tomi(file: str, trace: str | None, extra: tuple[str, ...], strict: bool, skip_unknown: bool,
          explain: int | None, output_file: str | None, hide_progress: bool, jobs: int,
          batch: int) -> None:
@@ -161,9 +161,9 @@ def tomi(file: str, trace: str | None, extra: tuple[str, ...], strict: bool, ski
 @click.option("--hide-progress", is_flag=True, help="No progress bar.")
 @click.option("--jobs", type=click.IntRange(min=1), default=1, show_default=True,
               help="Worker processes solving stories (output order unchanged).")
-@click.option("--batch", type=click.IntRange(min=1), default=1, show_default=True,
-              help="Stories grounded per clingo Control (same answers, much faster; 1: "
-                   "each story through the engine).")
+@click.option("--batch", type=click.IntRange(min=1), default=200, show_default=True,
+              help="Stories grounded per clingo Control (same answers as one by one; "
+                   "1: each story through the engine's KB).")
 def hitom(file: str, extra: tuple[str, ...], strict: bool, skip_unknown: bool,
           explain: str | None, output_file: str | None, hide_progress: bool, jobs: int,
           batch: int) -> None:

@@ -48,9 +48,11 @@ def test_hitom_golden_equals_gold_but_the_listed_questions() -> None:
     assert {key for key in gold if ours[key] != gold[key]} == MISLABELLED
 
 
-def test_worker_processes_keep_the_output(script_runner) -> None:
+@pytest.mark.parametrize("options", [["--batch", "1"], ["--batch", "1", "--jobs", "2"],
+                                     ["--batch", "4", "--jobs", "2"]])
+def test_engine_path_and_workers_keep_the_output(script_runner, options: list[str]) -> None:
     result = script_runner.run(["beliefkb", "tomi", str(FIXTURES / "tomi_sample.txt"),
-                                "--jobs", "2", "--explain", "5"])
+                                *options, "--explain", "5"])
     assert result.returncode == 0, result.stderr
     assert result.stdout == (FIXTURES / "tomi_sample.golden.jsonl").read_text()
     assert "question 5: Where does Ella think that Avery searches for the spinach?" in result.stderr
