@@ -5,7 +5,7 @@
 %            lookaround/3, obs_site/3, obs_room/3, obs_vals/3, observing/2, content/3
 % Reads:     world.lp; agent/1, object/1, place/1, room/1, in_room/2, open/1, attr/3;
 %            optional: perception_given/0, saw/3, blind/3, query_chain/1, query_raw/1,
-%            init_believes/2
+%            init_believes/2, also_observes/3 (extra observations: chain, site, time)
 % Constants: none
 % Paper:     Sec. III, belief parse graph (Eq. eqn:mindpg): an agent keeps what it last observed
 % Tested by: tests/rules/test_perception.py
@@ -19,6 +19,7 @@
 #defined attr/3.
 #defined query_chain/1.
 #defined query_raw/1.
+#defined also_observes/3.
 #defined init_believes/2.
 
 % --- the actor of each event (its first argument) -----------------------------
@@ -99,6 +100,8 @@ obs_site(c(A,nil),P,T+1) :- ok(peek(A,P),T), place(P).
 obs_vals(c(A,nil),O,T+1) :- ok(peek(A,O),T), object(O).
 % Reveal: everyone in the place's room sees into it, together.
 obs_site(C,P,T+1) :- ok(reveal(P),T), all_witness(C,reveal(P),T).
+% Hook for scenario rule files and video: chain C also observes site X at time point T.
+obs_site(C,X,T) :- also_observes(C,X,T).
 observing(C,T) :- obs_site(C,_,T).
 observing(C,T) :- obs_room(C,_,T).
 observing(C,T) :- obs_vals(C,_,T).
