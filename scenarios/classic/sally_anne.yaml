@@ -5,7 +5,7 @@ description: >
   keeps her (now false) belief. True-belief control: sally_anne_control.yaml.
 # Derivation (docs/semantics.md). t=0: both in room, look-around shows Sally's hands, so every
 # chain believes held(marble,sally). Step 0 put: witnessed by both -> every chain at(marble,basket).
-# Step 1 exit: witnessed by both (room left), clears room(sally). Steps 2-3: Anne alone witnesses
+# Step 1 exit: witnessed by both (room left) -> out(sally). Steps 2-3: Anne alone witnesses
 # take/put -> only [anne] changes: at(marble,box). Step 4 Sally enters: look-around shows no open
 # place and empty hands, so nothing about the marble changes. Horizon n = 5.
 agents: [sally, anne]

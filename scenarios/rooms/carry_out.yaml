@@ -5,8 +5,8 @@ description: >
   so she believes Anne still holds it: a false belief, though not the "it is still on the table"
   one. Control: carry_out_control.yaml (Sally follows Anne).
 # Derivation. t=0: both in room1; look-around: table {marble} -> every chain at(marble,table).
-# Step 0 take: both -> held(marble,anne). Step 1 exit(anne,room1): both (room left) -> room(anne)
-# cleared. Step 2 enter(anne,room2): anne alone. Step 3 put(anne,marble,drawer): anne alone.
+# Step 0 take: both -> held(marble,anne). Step 1 exit(anne,room1): both (room left) ->
+# out(anne). Step 2 enter(anne,room2): anne alone. Step 3 put(anne,marble,drawer): anne alone.
 # n = 4.
 agents: [sally, anne]
 rooms: [room1, room2]
@@ -48,3 +48,5 @@ queries:
     expect: []
   - query: "in(anne, R)"
     expect: [{R: room2}]
+  - query: "believes(sally, out(anne))"
+    expect: yes

@@ -3,7 +3,7 @@ description: >
   As three_rooms.yaml, but Anne carries the key back and hangs it on the hook in front of Sally:
   Sally's belief is true; Bob never learned anything about the key.
 # Derivation. Steps 0-2 as in three_rooms.yaml. Step 3 exit(anne,bedroom): anne, bob -> [bob]
-# clears room(anne). Step 4 enter(anne,kitchen): anne, sally. Step 5 put(anne,key,hook): anne,
+# out(anne). Step 4 enter(anne,kitchen): anne, sally. Step 5 put(anne,key,hook): anne,
 # sally -> [sally] at(key,hook). n = 6.
 agents: [sally, anne, bob]
 rooms: [kitchen, hall, bedroom]
@@ -44,3 +44,5 @@ queries:
     expect: []
   - query: "believes(sally, believes(anne, at(key, P)))"
     expect: [{P: hook}]
+  - query: "believes(bob, out(anne))"
+    expect: yes
