@@ -29,7 +29,7 @@ Key = tuple[str, ...]
 State = dict[Key, Term]
 Distrust = Callable[[str, str, int], bool]
 
-__all__ = ["Judged", "OracleModel", "key_of", "normalize_chain", "track", "witnessed_everything"]
+__all__ = ["Judged", "OracleModel", "Perception", "key_of", "normalize_chain", "track", "witnessed_everything"]
 
 
 def key_of(fluent: Term) -> Key:
@@ -68,6 +68,16 @@ class Judged:
     witnesses: frozenset[str]
     effects: tuple[tuple[Key, Term | None], ...] = ()  # None value: the key is cleared
     listeners: frozenset[str] = frozenset()
+    present: frozenset[str] = frozenset()  # agents in the event's room at its step
+
+
+@dataclass(frozen=True, slots=True)
+class Perception:
+    """Witnessing facts from video: ``saw(A,E,T)``, ``blind(A,E,T)``, ``perception_given``."""
+
+    saw: frozenset[tuple[str, Term, int]] = frozenset()
+    blind: frozenset[tuple[str, Term, int]] = frozenset()
+    given: bool = False
 
 
 @dataclass
@@ -78,6 +88,7 @@ class _World:
     states: list[State] = field(default_factory=list)
     steps: list[list[Judged]] = field(default_factory=list)
     stats: Counter[str] = field(default_factory=Counter)  # how often each rule fired
+    hooks: Perception | None = None
 
     def room_of_place(self, place: str) -> str:
         return self.scenario.places[place].room
@@ -152,7 +163,16 @@ def _effects(s: State, t: Term) -> tuple[tuple[Key, Term | None], ...]:
     return ()
 
 
-def _witnesses(w: _World, s: State, t: Term) -> frozenset[str]:
+def _witnesses(w: _World, s: State, t: Term, step: int) -> frozenset[str]:
+    """Witnesses of ``t``: by co-presence unless ``perception_given``; ``saw`` adds,
+    ``blind`` removes (the perception hooks of video)."""
+    h = w.hooks or Perception()
+    base = frozenset() if h.given else _copresent(w, s, t)
+    return (base | {a for a, e, u in h.saw if e == t and u == step}) - {
+        a for a, e, u in h.blind if e == t and u == step}
+
+
+def _copresent(w: _World, s: State, t: Term) -> frozenset[str]:
     """Default witnessing by co-presence (the actor, plus everyone in the event's room)."""
     a = [str(x) for x in t.args]
     if t.name == "tell":
@@ -169,7 +189,7 @@ def _judge_step(w: _World, s: State, events: list[Event]) -> tuple[list[Judged],
     for ev in events:
         t = ev.term
         why = _precondition(w, s, t)
-        wit = _witnesses(w, s, t)
+        wit = _witnesses(w, s, t, ev.time)
         listeners: frozenset[str] = frozenset()
         if t.name == "tell":
             listeners = frozenset({str(t.args[1])})
@@ -179,9 +199,9 @@ def _judge_step(w: _World, s: State, events: list[Event]) -> tuple[list[Judged],
         if why is None and left is not None:  # implied exit from the room left, listed first:
             ex = Term("exit", (t.args[0], left))  # it clears room(A), the enter then sets it
             clear = ((("room", str(t.args[0])), None),)
-            judged.insert(0, Judged(ex, ev.time, None, _witnesses(w, s, ex), clear))
+            judged.insert(0, Judged(ex, ev.time, None, _witnesses(w, s, ex, ev.time), clear))
         effects = _effects(s, t) if why is None else ()
-        judged.append(Judged(t, ev.time, why, wit, effects, listeners))
+        judged.append(Judged(t, ev.time, why, wit, effects, listeners, _copresent(w, s, t)))
     nxt = dict(s)
     for j in judged:
         for key, value in j.effects:
@@ -207,11 +227,12 @@ def _initial_state(sc: Scenario) -> State:
 class OracleModel:
     """Reality, failures and the belief of any chain at every time point of a scenario."""
 
-    def __init__(self, scenario: Scenario, distrust: Distrust | None = None) -> None:
+    def __init__(self, scenario: Scenario, distrust: Distrust | None = None,
+                 perception: Perception | None = None) -> None:
         self.scenario = scenario
         self.horizon = scenario.horizon
         self._distrust = distrust or (lambda listener, speaker, t: False)
-        self._w = _World(scenario)
+        self._w = _World(scenario, hooks=perception)
         self._w.states.append(_initial_state(scenario))
         for step in range(self.horizon):
             events = [e for e in scenario.events if e.time == step]
@@ -365,7 +386,7 @@ def _observations(w: _World, c: tuple[str, ...], judged: list[Judged]
             rooms.add(a[1])  # checked against the state at t+1 in _observe
         elif name == "peek" and c == (a[0],):
             (sites if a[1] in w.scenario.places else peeked).add(a[1])
-        elif name == "reveal" and members <= j.witnesses:
+        elif name == "reveal" and members <= j.present:  # reading: by presence, not witnessing
             sites.add(a[0])
     return rooms, sites, peeked
 
@@ -415,10 +436,11 @@ def _observe(w: _World, c: tuple[str, ...], b: State, real: State,
                 b[k] = f
 
 
-def track(scenario: Scenario, distrust: Distrust | None = None) -> OracleModel:
+def track(scenario: Scenario, distrust: Distrust | None = None,
+          perception: Perception | None = None) -> OracleModel:
     """Run the reference semantics on ``scenario``; ``distrust(listener, speaker, t)`` is the
-    communication hook (nobody distrusts anybody by default)."""
-    return OracleModel(scenario, distrust)
+    communication hook (nobody distrusts anybody by default), ``perception`` the video hooks."""
+    return OracleModel(scenario, distrust, perception)
 
 
 def witnessed_everything(m: OracleModel, agent: str, t: int) -> bool:

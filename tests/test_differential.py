@@ -30,7 +30,13 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 sys.path.insert(0, str(Path(__file__).parents[1]))  # when run as a script
-from tests.oracle import OracleModel, State, track, witnessed_everything  # noqa: E402
+from tests.oracle import (  # noqa: E402
+    OracleModel,
+    Perception,
+    State,
+    track,
+    witnessed_everything,
+)
 from tests.strategies import random_story, stories, term, to_yaml  # noqa: E402
 
 from kb.model import Event, ObjectSpec, PlaceSpec, Scenario, Term  # noqa: E402
@@ -162,27 +168,54 @@ def random_distrust(sc: Scenario, seed: int) -> Distrust:
     return frozenset(out)
 
 
-def _engine(sc: Scenario, texts: list[str], distrust: Distrust) -> tuple[list, list]:
-    """The engine's answers and failures, with ``distrust`` as a user rule file."""
+def random_perception(sc: Scenario, seed: int) -> Perception:
+    """Now and then, video witnessing facts: ``blind`` and ``saw`` for some events (implied
+    exits included), rarely with ``perception_given`` (then each agent saw each event with
+    probability 1/2)."""
+    rng = random.Random(104729 * seed + 3)
+    judged = [j for t in range(sc.horizon) for j in track(sc).step(t)]
+    if not judged or rng.random() > 0.25:
+        return Perception()
+
+    def some(k: int) -> frozenset[tuple[str, Term, int]]:
+        return frozenset((rng.choice(sc.agents), j.term, j.time)
+                         for j in rng.sample(judged, min(k, len(judged))))
+
+    if rng.random() < 0.15:
+        saw = frozenset((a, j.term, j.time) for j in judged for a in sc.agents if rng.random() < 0.5)
+        return Perception(saw=saw, blind=some(1) - saw, given=True)
+    saw = some(rng.randint(0, 2))  # a fact both seen and blind is left out (P1)
+    return Perception(saw=saw, blind=some(rng.randint(1, 2)) - saw)
+
+
+def hook_facts(distrust: Distrust, perception: Perception) -> list[str]:
+    """The hooks as facts of a user rule file."""
+    out = [f"distrust({a},{b},{t})." for a, b, t in sorted(distrust)]
+    out += [f"saw({a},{e},{t})." for a, e, t in sorted(perception.saw, key=str)]
+    out += [f"blind({a},{e},{t})." for a, e, t in sorted(perception.blind, key=str)]
+    return out + (["perception_given."] if perception.given else [])
+
+
+def _engine(sc: Scenario, texts: list[str], facts: list[str]) -> tuple[list, list]:
+    """The engine's answers and failures, with ``facts`` as a user rule file."""
     with tempfile.TemporaryDirectory() as tmp:
         rules = []
-        if distrust:
-            path = Path(tmp) / "distrust.lp"
-            path.write_text("".join(f"distrust({a},{b},{t}).\n" for a, b, t in sorted(distrust)),
-                            encoding="utf-8")
+        if facts:
+            path = Path(tmp) / "hooks.lp"
+            path.write_text("\n".join(facts) + "\n", encoding="utf-8")
             rules.append(path)
         kb = KB.from_scenario(sc, rules)
         return kb.ask_many(texts, explain=False), kb.failures
 
 
-def compare(sc: Scenario, seed: int = 0, full: bool = False, distrust: Distrust = frozenset()
-            ) -> tuple[list[Mismatch], int]:
+def compare(sc: Scenario, seed: int = 0, full: bool = False, distrust: Distrust = frozenset(),
+            perception: Perception = Perception()) -> tuple[list[Mismatch], int]:
     """Ask the engine every query of :func:`expected_answers`; return the disagreements and
     the number of queries compared."""
-    m = track(sc, distrust=lambda listener, speaker, t: (listener, speaker, t) in distrust)
+    m = track(sc, lambda listener, speaker, t: (listener, speaker, t) in distrust, perception)
     expected = expected_answers(sc, m, seed, full)
     texts = list(expected)
-    got, failures = _engine(sc, texts, distrust)
+    got, failures = _engine(sc, texts, hook_facts(distrust, perception))
     engine = {q: _as_set(a) for q, a in zip(texts, got, strict=True)}
     bad = [Mismatch(q, _listed(expected[q]), _listed(engine[q])) for q in texts
            if engine[q] != expected[q]]
@@ -191,7 +224,9 @@ def compare(sc: Scenario, seed: int = 0, full: bool = False, distrust: Distrust 
     if failed_oracle != failed_engine:
         bad.append(Mismatch("failed(E, T)", [{"E": e, "T": str(t)} for e, t in failed_oracle],
                             [{"E": e, "T": str(t)} for e, t in failed_engine]))
-    return bad + _engine_invariants(sc, m, engine, plan(sc, seed, full).low), len(texts) + 1
+    if perception == Perception():  # the invariants are about co-presence witnessing
+        bad += _engine_invariants(sc, m, engine, plan(sc, seed, full).low)
+    return bad, len(texts) + 1
 
 
 def _engine_invariants(sc: Scenario, m: OracleModel, engine: dict[str, Answers],
@@ -223,31 +258,35 @@ def _engine_invariants(sc: Scenario, m: OracleModel, engine: dict[str, Answers],
     return bad
 
 
-def report(sc: Scenario, bad: list[Mismatch], distrust: Distrust = frozenset(),
-           limit: int = 12) -> str:
+def report(sc: Scenario, bad: list[Mismatch], facts: Iterable[str] = (), limit: int = 12) -> str:
     """A readable account of the disagreements of one story (YAML scenario + queries)."""
-    facts = " ".join(f"distrust({a},{b},{t})." for a, b, t in sorted(distrust))
-    lines = [to_yaml(sc), f"# rule file: {facts}" if facts else "", f"{len(bad)} disagreement(s):"]
+    rule_file = " ".join(facts)
+    lines = [to_yaml(sc), f"# rule file: {rule_file}" if rule_file else "", f"{len(bad)} disagreement(s):"]
     for mm in bad[:limit]:
         lines.append(f"  {mm.query}\n    oracle: {mm.oracle}\n    engine: {mm.engine}")
     return "\n".join(lines)
 
 
-def _novel_value_claim(sc: Scenario) -> bool:
-    """Whether a claim or initial belief gives an object a value it never really takes
-    (the trigger of disagreement D1 in /work/notes/differential.md)."""
-    real = {(o, k, v) for o, spec in sc.objects.items() for k, v in spec.state.items()}
-    real |= {tuple(map(str, e.term.args[1:])) for e in sc.events if e.term.name == "set"}
-    claims = [f for _, f in sc.beliefs] + [e.term.args[-1] for e in sc.events
-                                           if e.term.name in ("tell", "announce")]
-    return any(isinstance(f, Term) and f.name == "val" and tuple(map(str, f.args)) not in real
-               for f in claims)
+def _hook_on_implied_exit(sc: Scenario, perception: Perception) -> bool:
+    """P2 in notes/differential.md: a hook on an implied exit (or perception_given with one)."""
+    judged = track(sc).step
+    implied = {(j.term, t) for t in range(sc.horizon) for j in judged(t)
+               if j.term.name == "exit" and j.effects and j.effects[0][1] is None}
+    hooked = {(e, t) for _, e, t in perception.saw | perception.blind}
+    return bool(implied & hooked) or (perception.given and bool(implied))
+
+
+def _hook_on_reveal(sc: Scenario, perception: Perception) -> bool:
+    """P3 in notes/differential.md: saw/blind of a reveal (presence vs witnessing)."""
+    facts = [e for _, e, _ in perception.saw | perception.blind]
+    return any(e.name == "reveal" for e in facts) or (
+        perception.given and any(e.term.name == "reveal" for e in sc.events))
 
 
 #: Known, reported disagreements (notes/differential.md) that the CI property test skips
-#: while they are open; each has a strict-xfail reproduction below, which starts to fail
-#: (XPASS) when the engine is fixed, so the mask is then removed.
-MASKS: dict = {}  # D1 fixed (world.lp: claimed and initially believed values have keys)
+#: while they are open, each with a strict-xfail reproduction below (it XPASSes, and so
+#: fails, once the engine or the page changes; then the mask goes). D1 was fixed (274bc80).
+MASKS = {"P2": _hook_on_implied_exit, "P3": _hook_on_reveal}
 N_EXAMPLES = int(os.environ.get("DIFF_EXAMPLES", "500"))
 
 
@@ -256,10 +295,34 @@ N_EXAMPLES = int(os.environ.get("DIFF_EXAMPLES", "500"))
                                  HealthCheck.filter_too_much])
 @given(stories(), st.integers(0, 2**16))
 def test_engine_agrees_with_oracle(sc: Scenario, seed: int) -> None:
-    assume(not any(masked(sc) for masked in MASKS.values()))
-    distrust = random_distrust(sc, seed)
-    bad, _ = compare(sc, seed, distrust=distrust)
-    assert not bad, report(sc, bad, distrust)
+    distrust, perception = random_distrust(sc, seed), random_perception(sc, seed)
+    assume(not any(masked(sc, perception) for masked in MASKS.values()))
+    bad, _ = compare(sc, seed, distrust=distrust, perception=perception)
+    assert not bad, report(sc, bad, hook_facts(distrust, perception))
+
+
+def _two_rooms(events: list[str]) -> Scenario:
+    return Scenario("p", ("ann", "bob"), ("r1", "r2"), {"p1": PlaceSpec("r1"), "p2": PlaceSpec("r2")},
+                    {"o1": ObjectSpec({"kind": "cup"})},
+                    init=(term("in(ann,r1)"), term("in(bob,r1)"), term("at(o1,p1)")),
+                    events=tuple(Event(t, term(e)) for t, e in enumerate(events)))
+
+
+@pytest.mark.xfail(reason="P2: the engine ignores blind/saw on an implied exit", strict=True)
+def test_p2_blind_to_an_implied_exit() -> None:
+    sc = _two_rooms(["enter(ann,r2)"])
+    hooks = Perception(blind=frozenset({("bob", term("exit(ann,r1)"), 0)}))
+    bad, _ = compare(sc, full=True, perception=hooks)
+    assert not bad, report(sc, bad, hook_facts(frozenset(), hooks))
+
+
+@pytest.mark.xfail(reason="P3: reveal observed by witnesses (engine) or by presence (page)",
+                   strict=True)
+def test_p3_saw_a_reveal_from_outside() -> None:
+    sc = _two_rooms(["enter(bob,r2)", "reveal(p1)"])
+    hooks = Perception(saw=frozenset({("bob", term("reveal(p1)"), 1)}))
+    bad, _ = compare(sc, full=True, perception=hooks)
+    assert not bad, report(sc, bad, hook_facts(frozenset(), hooks))
 
 
 def _d1_story() -> Scenario:
@@ -288,15 +351,16 @@ def main(argv: list[str]) -> int:
     n_bad = n_queries = n_masked = 0
     for seed in range(ns.start, ns.start + ns.stories):
         sc = random_story(seed)
-        if any(MASKS[k](sc) for k in ns.mask):
+        if any(MASKS[k](sc, random_perception(sc, seed)) for k in ns.mask):
             n_masked += 1
             continue
-        distrust = random_distrust(sc, seed)
-        bad, n = compare(sc, seed, full=ns.full, distrust=distrust)
+        distrust, perception = random_distrust(sc, seed), random_perception(sc, seed)
+        bad, n = compare(sc, seed, full=ns.full, distrust=distrust, perception=perception)
         n_queries += n
         if bad:
             n_bad += 1
-            print(f"### seed {seed}\n```\n{report(sc, bad, distrust)}\n```\n")
+            facts = hook_facts(distrust, perception)
+            print(f"### seed {seed}\n```\n{report(sc, bad, facts)}\n```\n")
     print(f"{ns.stories - n_masked} stories compared ({n_masked} masked), {n_queries} queries, "
           f"{n_bad} stories with disagreements", file=sys.stderr)
     return 1 if n_bad else 0

@@ -435,3 +435,24 @@ def test_taking_for_a_kept_lookalike_is_per_site_and_per_look() -> None:
     assert loc(m, ("sally",), "b1", 6) == "at(b1,t1)"
     # t2: nothing is kept there, so c3 is learnt although it looks like c1.
     assert loc(m, ("sally",), "c3", 6) == "at(c3,t2)"
+
+
+def test_perception_hooks_blind_and_saw() -> None:
+    from tests.oracle import Perception
+
+    move = term("move(anne,marble,box)")
+    s = story(**SALLY_ANNE, events=["put(sally,marble,basket)", "reach(sally,marble)",
+                                    "move(anne,marble,box)"])
+    blind = track(s, perception=Perception(blind=frozenset({("sally", move, 2)})))
+    assert loc(blind, ("sally",), "marble", 3) == "at(marble,basket)"  # in the room, not seeing
+    assert loc(blind, ("anne", "sally"), "marble", 3) == "at(marble,basket)"
+    assert loc(blind, ("anne",), "marble", 3) == "at(marble,box)"
+    out = story(**SALLY_ANNE, events=["put(sally,marble,basket)", "exit(sally,room)",
+                                      "move(anne,marble,box)"])
+    window = track(out, perception=Perception(saw=frozenset({("sally", move, 2)})))
+    assert loc(window, ("sally",), "marble", 3) == "at(marble,box)"  # seen from outside
+    assert loc(window, ("anne", "sally"), "marble", 3) == "at(marble,box)"
+    # perception_given: only saw/3 counts, the actor included: nobody saw anything but the move
+    given = track(s, perception=Perception(saw=frozenset({("anne", move, 2)}), given=True))
+    assert loc(given, ("anne",), "marble", 3) == "at(marble,box)"
+    assert loc(given, ("sally",), "marble", 3) == "held(marble,sally)"  # her own put unseen
