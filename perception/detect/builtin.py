@@ -56,6 +56,7 @@ class BuiltinParams:
     contain: float = 0.4
     colour_agree: bool = True
     hand_radius: float = 0.25
+    open_specks: bool = False
     plate_fg: float = 0.3
     head_zone: float = 0.22
     seed_area: int = 8
@@ -135,7 +136,8 @@ class BuiltinDetector:
         p = self.params
         found: list[_Candidate] = []
         for name, mask in colour_masks(hsv, p.colour).items():
-            mask = cv2.morphologyEx(mask, cv2.MORPH_OPEN, _SPECK)  # sensor-noise specks and 1 px outlines
+            if p.open_specks:
+                mask = cv2.morphologyEx(mask, cv2.MORPH_OPEN, _SPECK)  # sensor-noise specks, 1 px outlines
             contours, _ = cv2.findContours(mask, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
             for contour in contours:
                 x, y, w, h = cv2.boundingRect(contour)

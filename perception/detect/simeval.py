@@ -83,7 +83,7 @@ def _true_reach(keypoints: np.ndarray, box: tuple[float, ...]) -> bool:
 
 
 def _frames(scene: Any, view: int, step: int, background_frames: int, params: BuiltinParams | None,
-            plate: bool = False) -> Iterator[tuple[int, np.ndarray, BuiltinDetector]]:
+            plate: bool = False, material: Any = None) -> Iterator[tuple[int, np.ndarray, BuiltinDetector]]:
     from perception.detect.background import BackgroundModel
     from perception.sim.render import ViewRenderer
 
@@ -95,24 +95,26 @@ def _frames(scene: Any, view: int, step: int, background_frames: int, params: Bu
     else:
         samples = np.unique(np.linspace(0, n - 1, min(background_frames, n)).round().astype(int))
         background = BackgroundModel.from_frames([renderer.frame(int(f)) for f in samples], bg_params)
-    detector = BuiltinDetector(background, params)
+    detector = BuiltinDetector(background, params, material)
     for f in range(0, n, step):
         yield f, renderer.frame(f), detector
 
 
 def evaluate_scene(scene: Any, views: Iterable[int] | None = None, step: int = 10, min_vis: float = 0.5,
                    background_frames: int = 25, params: BuiltinParams | None = None,
-                   result: SimEvaluation | None = None, plate: bool = False) -> SimEvaluation:
+                   result: SimEvaluation | None = None, plate: bool = False,
+                   material: Any = None) -> SimEvaluation:
     """Detect every ``step``-th rendered frame of ``scene`` and add the counts to ``result``.
 
     ``plate`` uses the renderer's empty-room image as the background (a clean
     plate, as one would record of a real empty room) instead of the median of
-    ``background_frames`` sampled frames.
+    ``background_frames`` sampled frames; ``material`` replaces the default
+    :class:`~perception.detect.material.MaterialModel`.
     """
     result = result or SimEvaluation()
     vt_views = range(len(scene.truths)) if views is None else views
     for view in vt_views:
-        for f, image, detector in _frames(scene, view, step, background_frames, params, plate):
+        for f, image, detector in _frames(scene, view, step, background_frames, params, plate, material):
             found = detector.detect(image, view, f)
             cups_true, people_true = truth_boxes(scene, view, f, min_vis)
             count_frame(result.cups, [d for d in found.detections if d.label == "cup"], cups_true)
