@@ -1,17 +1,23 @@
 """Differential property test: the rule base (queries.engine) against the reference tracker.
 
 For each random story (tests/strategies.py) the engine answers, in one ``ask_many``, the
-full relations of reality (``at/held/in/val`` at every time point), of the beliefs of
-chains of order 1 to 4 (every order-1 and order-2 chain at every time point, a seeded sample
-of order-3 and order-4 chains at a few time points), ``false_belief`` and ``should_give`` of
-every agent; every answer set must equal the oracle's (tests/oracle.py). On the engine's own
-answers it also checks the two invariants of issue 2: an agent who witnessed every event
-believes only what is real (and every real ``val``), and a chain's beliefs do not change on
-a step none of its agents witnessed.
+full relations (every binding) of reality (``at/held/in/out/val``), of the beliefs of every
+chain of order 1 and 2 (chain variables, ``believes(C1, believes(C2, at(O,P)))``), of
+``false_belief`` and ``should_give`` of every agent, and of a seeded sample of order-3/4
+chains (constants), plus the failed events; every answer set must equal the oracle's
+(tests/oracle.py). About a third of the stories also get ``distrust/3`` facts and a quarter
+video perception hooks (``saw/3``, ``blind/3``, rarely ``perception_given``), handed to the
+engine as a user rule file and to the oracle as arguments. With default perception, the two
+invariants of issue 2 are checked on the engine's own answers: an agent who witnessed every
+event (and heard only truths) believes only what is real (and every real ``val``), and a
+chain's beliefs do not change over a step none of its agents witnessed.
 
-CI runs ``DIFF_EXAMPLES`` (default 500) Hypothesis examples, derandomized. For a report of
-*every* disagreement over many seeded stories (no shrinking), run this file as a script:
-``python tests/test_differential.py --stories 2000 --start 0``.
+Time points: in CI (:func:`plan` with ``full=False``) 0, the end and a random pair t, t+1;
+with ``--full`` every time point and order 3 with variables too. CI runs ``DIFF_EXAMPLES``
+(default 500) Hypothesis examples, derandomized; stories that hit a known, reported
+disagreement (``MASKS``) are skipped there, each with a strict-xfail reproduction. For a
+report of *every* disagreement over many seeded stories (no shrinking), run this file as a
+script: ``python tests/test_differential.py --stories 2000 --start 0 [--full] [--mask P2]``.
 """
 
 from __future__ import annotations
