@@ -6,7 +6,7 @@
 - :mod:`kb.fusion.views`, :mod:`kb.fusion.batch` — proposals per view and stacked per frame,
   the camera rig;
 - :mod:`kb.fusion.costs`, :mod:`kb.fusion.joint` — per-frame energies and the joint parse graph
-  over time (held-by states);
+  over time (held-by states); :mod:`kb.fusion.states` — its runs of unchanged state;
 - :mod:`kb.fusion.kalman`, :mod:`kb.fusion.motfile` — the single-view tracker's filter and
   MOTChallenge files (the tracker itself is :mod:`kb.tracking`).
 """
@@ -17,6 +17,7 @@ from kb.fusion.assignment import Assignment, resolve_identities, resolve_views
 from kb.fusion.batch import CameraRig, ViewBatch, stack_views
 from kb.fusion.config import EnergyWeights, FusionConfig, fit_transition_probabilities
 from kb.fusion.joint import FusionResult, JointFusion
+from kb.fusion.states import Place, StateRun, state_runs
 from kb.fusion.views import ViewProposals, proposals_from_records
 
 __all__ = [
@@ -26,6 +27,8 @@ __all__ = [
     "FusionConfig",
     "FusionResult",
     "JointFusion",
+    "Place",
+    "StateRun",
     "ViewBatch",
     "ViewProposals",
     "fit_transition_probabilities",
@@ -33,6 +36,7 @@ __all__ = [
     "resolve_identities",
     "resolve_views",
     "stack_views",
+    "state_runs",
 ]
 
 

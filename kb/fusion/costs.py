@@ -44,7 +44,8 @@ class CostInputs:
     ``pos`` (N, 3), ``feat`` (N, D) or None, ``attr`` (N, K), ``holder`` (N,) and
     ``missing`` (N,) (frames since last seen) describe the entities; ``kappa_prev`` (H', 3)
     and ``kappa`` (H, 3) are agent positions before and after this frame's agent update
-    (H >= H': agents born this frame have no past).
+    (H >= H': agents born this frame have no past); ``agent_alive`` (H,) marks the agents
+    that may hold objects (deleted spurious agents may not).
     """
 
     rig: CameraRig
@@ -56,6 +57,7 @@ class CostInputs:
     kappa_prev: np.ndarray
     kappa: np.ndarray
     missing: np.ndarray
+    agent_alive: np.ndarray
 
 
 def _appearance(feat: np.ndarray | None, feat_tilde: np.ndarray, n: int) -> np.ndarray | None:
@@ -183,6 +185,7 @@ def object_cost(x: CostInputs, cfg: FusionConfig) -> ObjectCost:
     )
     if len(x.kappa):
         reach = np.linalg.norm(world_held[:, None, :2] - x.kappa[None, :, :2], axis=2)
+        reach[:, ~x.agent_alive] = np.inf
         holder_next = reach.argmin(axis=1) + 1
         near = reach.min(axis=1) <= cfg.reach
     else:

@@ -141,7 +141,7 @@ class JointFusion:
         """Assign one kind's proposals of all views, start new entities; returns the seen mask."""
         ents = self.agents if kind else self.objects
         inputs = CostInputs(self.rig, batch, ents.pos, ents.feat, ents.attr, ents.holder,
-                            kappa_prev, self.agents.pos, ents.missing)  # fmt: skip
+                            kappa_prev, self.agents.pos, ents.missing, self.agents.alive)  # fmt: skip
         if kind:
             cost, world, new, tolerance = agent_cost(inputs, self.cfg)
             state = world_held = None
@@ -246,6 +246,7 @@ class JointFusion:
         if len(agents) and vanished.any():
             vanished &= self.rig.visible(objs.pos).any(axis=0)
             dist = np.linalg.norm(objs.pos[:, None, :2] - agents.pos[None, :, :2], axis=2)
+            dist[:, ~agents.alive] = np.inf
             nearest = dist.argmin(axis=1)
             near = dist[np.arange(len(objs)), nearest] <= self.cfg.reach
             taker[vanished & near] = nearest[vanished & near] + 1
