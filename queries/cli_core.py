@@ -101,6 +101,8 @@ def suite(directory: str, rules: tuple[str, ...], allow_scripts: bool, timeout: 
         click.echo(f"{'PASS' if result.passed else 'FAIL'} {path} ({result.queries} queries)")
         for diff in result.diffs:
             click.echo(f"  {diff}")
+        for warning in result.warnings:
+            click.echo(f"  warning: {warning}")
         passed += result.passed
         failed += not result.passed
     click.echo(f"{passed} passed, {failed} failed")

@@ -19,6 +19,7 @@ class CaseResult:
     passed: bool
     queries: int
     diffs: tuple[str, ...]
+    warnings: tuple[str, ...] = ()
 
 
 def scenario_files(directory: str | Path) -> list[Path]:
@@ -53,8 +54,11 @@ def run_case(path: str | Path, rules: tuple = (), *, allow_scripts: bool = False
         if got != want:
             diffs.append(f"{query.where}: {query.text}\n    expected: {_fmt(want)}\n    got:      {_fmt(got)}")
     expected_failures = kb.scenario.expect_failures
+    warnings: tuple[str, ...] = ()
     if expected_failures is not None:
         got_f = sorted(f[0] for f in kb.failures)
         if got_f != sorted(expected_failures):
             diffs.append(f"{path}: expect_failures\n    expected: {sorted(expected_failures)}\n    got:      {got_f}")
-    return CaseResult(str(path), not diffs, len(queries), tuple(diffs))
+    else:
+        warnings = tuple(f"step {step}: {event} failed ({why})" for event, step, why in kb.failures)
+    return CaseResult(str(path), not diffs, len(queries), tuple(diffs), warnings)

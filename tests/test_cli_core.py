@@ -107,3 +107,10 @@ def test_solving_time_limit_gives_a_clear_message(script_runner, tmp_path):
                                 "--timeout", "0.5"])
     assert result.returncode == 2
     assert "solving did not finish within 0.5 s; raise the limit with --timeout" in result.stderr
+
+
+def test_suite_warns_about_failed_preconditions(script_runner, tmp_path):
+    case = tmp_path / "fails.yaml"
+    case.write_text(Path(SALLY).read_text().replace("take(anne, marble)", "take(sally, marble)"))
+    result = script_runner.run(["beliefkb", "suite", str(tmp_path)])
+    assert "warning: step 2: take(sally,marble) failed (out_of_reach(marble))" in result.stdout
