@@ -187,6 +187,29 @@ class StoryBuilder:
             raise ScenarioError(f"{where}: {agent_word} stayed in the {room_word} but is "
                                 f"in the {here}")
 
+    def locate(self, agent_words: list[str], room_word: str, where: str) -> None:
+        """``A [and B] is/are in the R.``: those not already in R enter it (one step)."""
+        room = self.room(room_word, where)
+        agents = [self.agent(word, where) for word in agent_words]
+        moving = [self.spelling[a] for a in agents if self._agent_room.get(a) != room]
+        if moving:
+            self.enter(moving, room_word, where)
+
+    def peek(self, agent_word: str, place_word: str, where: str) -> None:
+        """``A looked in the C.``: ``peek(a, c)``; C is in A's room."""
+        agent, place = self.agent(agent_word, where), self.place(place_word, where)
+        self._fix_room(place, self._in_room(agent, where), where)
+        self._emit([Term("peek", (agent, place))], where)
+
+    def tell_where(self, speaker_word: str, listener_word: str, obj_word: str,
+                   where: str) -> None:
+        """``A told B where the O is.``: A tells B the O's real container."""
+        real = self._obj_place.get(name_of(obj_word, where))
+        if real is None:
+            raise ScenarioError(f"{where}: {speaker_word} tells where the {obj_word} is before "
+                                "the story says where it is")
+        self.claim(speaker_word, listener_word, obj_word, self.spelling[real], where)
+
     def state(self, obj_word: str, place_word: str, where: str) -> None:
         """``The O is in the C.``: initial state on first mention, then ``reveal(C)``."""
         obj, place = self.obj(obj_word, where), self.place(place_word, where)

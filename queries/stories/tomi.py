@@ -9,10 +9,13 @@ Sentences (the complete inventory of the release) and what they become:
 
 =====================================  ===============================================
 ``A entered the R.``                   ``enter(a, r)``
-``A exited the R.``                    ``exit(a, r)``
+``A exited the R.``                    ``exit(a, r)`` (also ``left``, ``went out of``)
 ``The O is in the C.``                 initial ``at(o, c)`` + ``reveal(c)``
 ``A moved the O to the C.``            ``move(a, o, c)``
 ``A likes/dislikes/loves/hates the X`` distractor, no event
+``A [and B] is/are in the R.``         ``enter`` for those not in R (generator only)
+``A looked in the C.``                 ``peek(a, c)`` (generator only)
+``A told B where the O is.``           ``tell(a, b, at(o, <real container>))`` (same)
 =====================================  ===============================================
 
 Questions and their queries (variable ``P`` is the answer):
@@ -43,13 +46,18 @@ log = logging.getLogger(__name__)
 
 _W = r"([A-Za-z][A-Za-z0-9_]*)"
 
-#: Sentence patterns, in the order they are tried, with the builder call each one makes.
+#: Sentence patterns, in the order they are tried. The last four are templates of ToMi's
+#: generator that this release never uses; they are accepted so that other splits made by
+#: the same generator parse.
 SENTENCES: tuple[tuple[str, re.Pattern[str]], ...] = (
     ("enter", re.compile(rf"{_W} entered the {_W}\.")),
-    ("exit", re.compile(rf"{_W} exited the {_W}\.")),
+    ("exit", re.compile(rf"{_W} (?:exited|left|went out of) the {_W}\.")),
     ("state", re.compile(rf"The {_W} is in the {_W}\.")),
     ("move", re.compile(rf"{_W} moved the {_W} to the {_W}\.")),
     ("distractor", re.compile(rf"{_W} (?:likes|dislikes|loves|hates) the {_W}\.?")),
+    ("located", re.compile(rf"{_W}(?: and {_W})? (?:is|are) in the {_W}\.")),
+    ("peek", re.compile(rf"{_W} looked in the {_W}\.")),
+    ("tell", re.compile(rf"{_W} told {_W} where the {_W} is\.")),
 )
 
 _QUESTIONS: tuple[tuple[str, re.Pattern[str]], ...] = (
@@ -125,10 +133,17 @@ def _apply(builder: StoryBuilder, text: str, where: str, skip_unknown: bool) -> 
             builder.state(words[0], words[1], where)
         elif kind == "move":
             builder.move(*words, where=where)
+        elif kind == "located":
+            builder.locate([w for w in words[:2] if w], words[2], where)
+        elif kind == "peek":
+            builder.peek(words[0], words[1], where)
+        elif kind == "tell":
+            builder.tell_where(*words, where=where)
         return
     message = (f"{where}: unknown sentence {text!r}; expected one of: 'A entered the R.', "
                "'A exited the R.', 'The O is in the C.', 'A moved the O to the C.', "
-               "'A likes the X'")
+               "'A likes the X', 'A is in the R.', 'A looked in the C.', "
+               "'A told B where the O is.'")
     if not skip_unknown:
         raise ScenarioError(message)
     log.warning("%s (skipped)", message)

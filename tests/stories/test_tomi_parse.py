@@ -145,3 +145,14 @@ def test_skip_unknown_warns_and_goes_on(caplog: pytest.LogCaptureFixture) -> Non
         (story,) = parse_tomi(lines, "t.txt", skip_unknown=True)
     assert "t.txt:2: unknown sentence" in caplog.text
     assert [str(e.term) for e in story.scenario.events] == ["enter(ella,garage)", "reveal(box)"]
+
+
+def test_generator_templates_absent_from_this_release() -> None:
+    story = _one(["1 Ella is in the garage.", "2 Ella and Avery are in the garage.",
+                  "3 The spinach is in the green_crate.", "4 Ella left the garage.",
+                  "5 Avery looked in the green_crate.", "6 Ella entered the garage.",
+                  "7 Avery told Ella where the spinach is.", "8 Ella went out of the garage."])
+    assert [(e.time, str(e.term)) for e in story.scenario.events] == [
+        (0, "enter(ella,garage)"), (1, "enter(avery,garage)"), (2, "reveal(green_crate)"),
+        (3, "exit(ella,garage)"), (4, "peek(avery,green_crate)"), (5, "enter(ella,garage)"),
+        (6, "tell(avery,ella,at(spinach,green_crate))"), (7, "exit(ella,garage)")]
