@@ -331,6 +331,17 @@ def test_p3_saw_a_reveal_from_outside() -> None:
     assert not bad, report(sc, bad, hook_facts(frozenset(), hooks))
 
 
+@pytest.mark.xfail(reason="D6: a claim about room(A) beats the clearing by an implied exit",
+                   strict=True)
+def test_d6_implied_exit_wins_over_a_claim_at_the_same_step() -> None:
+    sc = Scenario("d6", ("ann", "bob", "cat"), ("r1", "r2"), {"p1": PlaceSpec("r1")}, {},
+                  init=(term("in(ann,r1)"), term("in(bob,r1)"), term("in(cat,r1)")),
+                  events=(Event(0, term("announce(bob,in(ann,r1))")),
+                          Event(0, term("enter(ann,r2)"))))
+    bad, _ = compare(sc, full=True)
+    assert not bad, report(sc, bad)
+
+
 def _d1_story() -> Scenario:
     return Scenario("d1", ("dan", "bob"), ("r1",), {"p1": PlaceSpec("r1")},
                     {"o4": ObjectSpec({"kind": "cup"}, {"content": "empty"})},
