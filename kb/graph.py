@@ -18,7 +18,7 @@ import networkx as nx
 
 from kb.model import Scenario
 
-__all__ = ["KIND", "RELATION", "START", "END", "build_graph", "intervals", "relation_at"]
+__all__ = ["END", "KIND", "RELATION", "START", "build_graph", "intervals", "relation_at"]
 
 #: Graph attribute keys (keyword parameters of the functions below default to these).
 KIND, RELATION, START, END, CHAIN, FLUENT = "sort", "relation", "start", "end", "chain", "fluent"

@@ -15,7 +15,7 @@ from typing import Any
 import networkx as nx
 
 from kb.errors import ScenarioError
-from kb.model import Event, ObjectSpec, PlaceSpec, Scenario, ScenarioQuery, Term
+from kb.model import Event, ObjectSpec, PlaceSpec, Scenario, ScenarioQuery
 
 __all__ = ["FORMAT", "VERSION", "read_kb_file", "scenario_from_dict", "scenario_to_dict",
            "write_atomic", "write_kb_file"]

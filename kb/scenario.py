@@ -14,8 +14,15 @@ import yaml
 
 from kb.errors import ScenarioError, did_you_mean
 from kb.model import (
-    DEFAULT_APPEARANCE_KEYS, EVENT_ARITY, FLUENT_ARITY, Event, ObjectSpec, PlaceSpec,
-    Scenario, ScenarioQuery, Term,
+    DEFAULT_APPEARANCE_KEYS,
+    EVENT_ARITY,
+    FLUENT_ARITY,
+    Event,
+    ObjectSpec,
+    PlaceSpec,
+    Scenario,
+    ScenarioQuery,
+    Term,
 )
 
 __all__ = ["load_scenario", "parse_term", "validate"]

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from kb.model import Event, ObjectSpec, PlaceSpec, Scenario, Term
 from queries.engine import KB
 
-__all__ = ["BenchResult", "random_scenario", "random_queries", "run"]
+__all__ = ["BenchResult", "random_queries", "random_scenario", "run"]
 
 COLOURS = ("red", "blue", "white", "black")
 

@@ -12,7 +12,6 @@ import logging
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import clingo
 import networkx as nx
 
 from kb.errors import QuerySyntaxError
@@ -138,7 +137,3 @@ class KB:
                 f"(last time point {horizon})")
         return query
 
-
-def symbols_named(atoms: tuple[clingo.Symbol, ...], name: str) -> list[clingo.Symbol]:
-    """The atoms of one predicate."""
-    return [a for a in atoms if a.name == name]

@@ -83,14 +83,10 @@ def explain_answer(query: Query, bindings: dict[str, str], time: int,
                 return Explanation(rests_on=(f"{sym.arguments[2]} at step {sym.arguments[3]}",))
         return Explanation(rests_on=("so from the start",))
     if core.name == "false_belief":
-        return _explain_false(bindings_or(core, bindings), time, idx)
+        return _explain_false((_fill(core.args[0], bindings), _fill(core.args[1], bindings)), time, idx)
     if core.name == "should_give":
         return _explain_help(_fill(core.args[0], bindings), time, idx)
     return Explanation(rests_on=(f"{_fill(core, bindings)} holds at {time}",))
-
-
-def bindings_or(core: QTerm, bindings: dict[str, str]) -> tuple[str, str]:
-    return _fill(core.args[0], bindings), _fill(core.args[1], bindings)
 
 
 def _explain_belief(chain: str, who: str, fluent: str, time: int,

@@ -22,7 +22,7 @@ import clingo.ast as cast
 from kb.errors import QuerySyntaxError, UnknownEntityError, did_you_mean
 from kb.model import Scenario
 
-__all__ = ["QTerm", "Query", "parse_query", "SORTS"]
+__all__ = ["SORTS", "QTerm", "Query", "parse_query"]
 
 #: The sort of each argument of the fluents and derived predicates users query.
 SORTS: dict[str, tuple[str, ...]] = {

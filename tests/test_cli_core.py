@@ -61,7 +61,8 @@ def test_malformed_yaml_names_the_line(script_runner, tmp_path):
     path.write_text("agents: [sally\nplaces: {}\n")
     result = script_runner.run(["beliefkb", "query", str(path), "at(m,P)"])
     assert result.returncode == 2
-    assert f"{path}:" in result.stderr and "malformed YAML" in result.stderr
+    assert f"{path}:" in result.stderr
+    assert "malformed YAML" in result.stderr
 
 
 def test_unknown_place_in_an_event_names_file_line_and_field(script_runner, tmp_path):

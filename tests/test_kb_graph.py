@@ -30,7 +30,8 @@ def test_saved_kb_round_trips_and_answers_queries(tmp_path):
     path = tmp_path / "sally.json"
     kb.save(path)
     doc = json.loads(path.read_text())
-    assert doc["format"] == "beliefkb-kb" and doc["version"] == 1
+    assert doc["format"] == "beliefkb-kb"
+    assert doc["version"] == 1
     loaded = KB.load(path)
     assert loaded.scenario == kb.scenario
     assert [a.bindings for a in loaded.ask("believes(sally, at(marble, P))")] == [{"P": "basket"}]
@@ -57,6 +58,8 @@ def test_graph_command_writes_a_page_and_a_kb(script_runner, tmp_path):
     result = script_runner.run(["beliefkb", "graph", str(SALLY), "--out", str(out), "--kb", str(kb_file)])
     assert result.returncode == 0
     page = out.read_text()
-    assert "<h2>marble</h2>" in page and "sally believes" in page and "outline:2px solid #d00" in page
+    assert "<h2>marble</h2>" in page
+    assert "sally believes" in page
+    assert "outline:2px solid #d00" in page
     again = script_runner.run(["beliefkb", "query", str(kb_file), "believes(sally, at(marble, P))"])
     assert again.stdout == "P = basket\n"
