@@ -7,8 +7,10 @@ in ``/work/notes/semantics-questions.md`` and marked *reading* here.
 
 A state (of the world or of a chain's beliefs) is a dict from a *key* to the one fluent
 holding for it: ``("loc", o)`` -> ``at(o,p)`` / ``held(o,a)``, ``("room", a)`` ->
-``in(a,r)``, ``("val", o, k)`` -> ``val(o,k,v)``. A missing key means "no value" (reality)
-or "no belief" (a chain).
+``in(a,r)`` / ``out(a)``, ``("val", o, k)`` -> ``val(o,k,v)``. A missing key means "no
+value" (reality) or "no belief" (a chain). The hooks of the page are arguments of
+:func:`track`: ``distrust(listener, speaker, step)`` and :class:`Perception` (``saw/3``,
+``blind/3``, ``perception_given``); both default to "absent".
 
 >>> from kb.model import ObjectSpec, PlaceSpec, Scenario, Term
 >>> s = Scenario("t", ("ann",), ("r",), {"p": PlaceSpec("r", open=True)},
