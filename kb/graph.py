@@ -64,11 +64,11 @@ def build_graph(scenario: Scenario, atoms: Iterable[clingo.Symbol]) -> nx.MultiD
     beliefs: dict[tuple[str, str], list[tuple[int, str]]] = defaultdict(list)
     for atom in atoms:
         if atom.name == "holds":
-            fluent, time = atom.arguments
-            real[_key(fluent)].append((time.number, str(fluent)))
+            fluent_sym, time_sym = atom.arguments
+            real[_key(fluent_sym)].append((time_sym.number, str(fluent_sym)))
         elif atom.name == "bv":
-            chain, key, value, time = atom.arguments
-            beliefs[(str(chain), str(key))].append((time.number, str(value)))
+            chain_sym, key_sym, value_sym, time_sym = atom.arguments
+            beliefs[(str(chain_sym), str(key_sym))].append((time_sym.number, str(value_sym)))
     for samples in real.values():
         for fluent, start, end in intervals(samples, scenario.horizon):
             _add_fluent_edge(g, fluent, start, end)

@@ -57,7 +57,7 @@ def scenario_from_dict(data: dict[str, Any]) -> Scenario:
     from kb.scenario import parse_term
 
     def pos(p: dict[str, Any]) -> tuple[int, int] | None:
-        return tuple(p["pos"]) if p.get("pos") else None  # type: ignore[return-value]
+        return (int(p["pos"][0]), int(p["pos"][1])) if p.get("pos") else None
 
     return Scenario(
         name=data["name"], agents=tuple(data["agents"]), rooms=tuple(data["rooms"]),

@@ -247,7 +247,7 @@ def _query(ctx: _Ctx, i: int, node: yaml.Node) -> ScenarioQuery:
     if "query" not in fields:
         raise ctx.fail(node, f"queries[{i}]", "missing 'query'")
     expect_node = fields.get("expect")
-    expect = None
+    expect: tuple[dict[str, str], ...] | None = None
     if expect_node is not None:
         value = _plain(expect_node)
         if value is True or value == "yes":

@@ -51,7 +51,8 @@ class KB:
     _graph: nx.MultiDiGraph | None = field(default=None, repr=False)
 
     @classmethod
-    def from_scenario(cls, scenario: Scenario | str | Path, rules: tuple | list = (), *,
+    def from_scenario(cls, scenario: Scenario | str | Path,
+                      rules: tuple[str | Path, ...] | list[str | Path] = (), *,
                       allow_scripts: bool = False, timeout: float = 60.0) -> KB:
         """Build a KB from a scenario (a file or a :class:`~kb.model.Scenario`) and rule files.
 
@@ -112,8 +113,8 @@ class KB:
         self.failures = []
         for atom in result.atoms:
             if atom.name == "answer":
-                index, values = atom.arguments
-                rows[index.number].append(tuple(symbol_to_value(v) for v in values.arguments))
+                index, binding = atom.arguments
+                rows[index.number].append(tuple(symbol_to_value(v) for v in binding.arguments))
             elif atom.name == "failed":
                 event, step, why = atom.arguments
                 self.failures.append((str(event), step.number, str(why)))
@@ -121,8 +122,8 @@ class KB:
         out: list[list[Answer]] = []
         for i, query in enumerate(parsed):
             answers = []
-            for values in sorted(set(rows[i])):
-                bindings = dict(zip(query.variables, values, strict=True))
+            for row in sorted(set(rows[i])):
+                bindings = dict(zip(query.variables, row, strict=True))
                 expl = explain_answer(query, bindings, times[i], result.atoms) if explain else None
                 answers.append(Answer(bindings=bindings, explanation=expl))
             out.append(answers)

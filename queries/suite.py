@@ -38,7 +38,7 @@ def _fmt(answers: set[tuple[tuple[str, str], ...]]) -> str:
     return ", ".join("{" + ", ".join(f"{k}: {v}" for k, v in a) + "}" for a in sorted(answers))
 
 
-def run_case(path: str | Path, rules: tuple = (), *, allow_scripts: bool = False,
+def run_case(path: str | Path, rules: tuple[str, ...] = (), *, allow_scripts: bool = False,
              timeout: float = 60.0) -> CaseResult:
     """Solve one scenario once and compare every query with its expectation."""
     try:

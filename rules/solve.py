@@ -63,7 +63,7 @@ def solve(files: tuple[RuleFile, ...] | list[RuleFile], program: str, *, timeout
 
     def on_model(model: clingo.Model) -> None:
         nonlocal last, count
-        last = model.symbols(shown=True)
+        last = list(model.symbols(shown=True))
         count += 1
 
     with ctl.solve(on_model=on_model, async_=True) as handle:
