@@ -272,7 +272,7 @@ class OracleModel:
             self._cache[c] = self._track_chain(c)
         return dict(self._cache[c][t])
 
-    def believes(self, chain: Iterable[str], key_or_fluent: Key | Term, t: int) -> Term | None | bool:
+    def believes(self, chain: Iterable[str], key_or_fluent: Key | Term, t: int) -> Term | bool | None:
         """With a key: the believed fluent of that key (or None). With a fluent: whether believed."""
         b = self.beliefs(chain, t)
         if isinstance(key_or_fluent, Term):

@@ -313,7 +313,8 @@ def _compatible(e1: Term, e2: Term, sc: Scenario) -> bool:
         return False
     if e1.name in comm and e2.name in comm:
         f1, f2 = e1.args[-1], e2.args[-1]
-        assert isinstance(f1, Term) and isinstance(f2, Term)
+        assert isinstance(f1, Term)
+        assert isinstance(f2, Term)
         return _fluent_key(f1) != _fluent_key(f2)
     if e1.name in comm or e2.name in comm:
         return True  # a world effect and a claim about the same key: effects win (stage 2)

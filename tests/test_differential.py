@@ -24,11 +24,11 @@ from __future__ import annotations
 
 import os
 import random
-from itertools import product
 import sys
 import tempfile
 from collections.abc import Iterable
 from dataclasses import dataclass
+from itertools import product
 from pathlib import Path
 
 import pytest
@@ -36,19 +36,18 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 sys.path.insert(0, str(Path(__file__).parents[1]))  # when run as a script
-from tests.oracle import (  # noqa: E402
+from kb.model import Event, ObjectSpec, PlaceSpec, Scenario, Term
+from tests.oracle import (
     OracleModel,
     Perception,
     State,
     track,
     witnessed_everything,
 )
-from tests.strategies import random_story, stories, term, to_yaml  # noqa: E402
-
-from kb.model import Event, ObjectSpec, PlaceSpec, Scenario, Term  # noqa: E402
+from tests.strategies import random_story, stories, term, to_yaml
 
 pytest.importorskip("queries.engine")
-from queries.engine import KB  # noqa: E402
+from queries.engine import KB
 
 FLUENT_QUERIES = {"at": ("O", "P"), "held": ("O", "A"), "in": ("A", "R"), "out": ("A",),
                   "val": ("O", "K", "V")}
@@ -123,7 +122,7 @@ def expected_answers(sc: Scenario, m: OracleModel, seed: int = 0, full: bool = F
     def chains_query(k: int, t: int) -> None:
         for name in FLUENT_QUERIES:
             # chain variables range over every k-tuple; [a,a] is [a] (semantics.md, D3)
-            rows = {r | frozenset(zip(CHAIN_VARS, c)) for c in product(sc.agents, repeat=k)
+            rows = {r | frozenset(zip(CHAIN_VARS, c, strict=False)) for c in product(sc.agents, repeat=k)
                     for r in _rows(m.beliefs(c, t), name)}
             out[f"{_nest(CHAIN_VARS[:k], _fl(name))} @ {t}"] = frozenset(rows)
 
@@ -215,9 +214,10 @@ def _engine(sc: Scenario, texts: list[str], facts: list[str]) -> tuple[list, lis
 
 
 def compare(sc: Scenario, seed: int = 0, full: bool = False, distrust: Distrust = frozenset(),
-            perception: Perception = Perception()) -> tuple[list[Mismatch], int]:
+            perception: Perception | None = None) -> tuple[list[Mismatch], int]:
     """Ask the engine every query of :func:`expected_answers`; return the disagreements and
     the number of queries compared."""
+    perception = perception or Perception()
     m = track(sc, lambda listener, speaker, t: (listener, speaker, t) in distrust, perception)
     expected = expected_answers(sc, m, seed, full)
     texts = list(expected)
@@ -240,7 +240,7 @@ def _engine_invariants(sc: Scenario, m: OracleModel, engine: dict[str, Answers],
     """The two invariants of issue 2, checked on the engine's answers alone (witnessing by
     co-presence is taken from the oracle's judged steps)."""
     def beliefs(c: tuple[str, ...], t: int) -> dict[str, Answers]:
-        tag = frozenset(zip(CHAIN_VARS, c))
+        tag = frozenset(zip(CHAIN_VARS, c, strict=False))
         return {n: frozenset(r - tag for r in engine[f"{_nest(CHAIN_VARS[:len(c)], _fl(n))} @ {t}"]
                              if tag <= r) for n in FLUENT_QUERIES}
 

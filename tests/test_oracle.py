@@ -220,7 +220,7 @@ def test_peek_is_private() -> None:
     assert loc(m, ("sally",), "marble", 6) == "at(marble,box)"  # no belief left -> learn
     assert loc(m, ("anne", "sally"), "marble", 6) == "at(marble,basket)"
     # peeking the box first would not help: the marble is still believed in the basket
-    m2 = track(story(**SALLY_ANNE, events=events[:4] + ["peek(sally,box)"]))
+    m2 = track(story(**SALLY_ANNE, events=[*events[:4], "peek(sally,box)"]))
     assert loc(m2, ("sally",), "marble", 5) == "at(marble,basket)"
 
 
@@ -230,7 +230,7 @@ def test_reveal_shows_a_closed_place_to_everyone_in_its_room() -> None:
     m = track(story(**SALLY_ANNE, events=events))
     # box: B = {}, S = {marble}, but sally still believes the marble in the basket: cand = {}.
     assert loc(m, ("sally",), "marble", 5) == "at(marble,basket)"
-    m2 = track(story(**SALLY_ANNE, events=events[:4] + ["reveal(basket)"]))
+    m2 = track(story(**SALLY_ANNE, events=[*events[:4], "reveal(basket)"]))
     assert loc(m2, ("sally",), "marble", 5) == ""
     assert loc(m2, ("anne", "sally"), "marble", 5) == ""  # the chain observed it together
 
