@@ -28,12 +28,12 @@ hitom_exit(A,R,T) :- happens(exit(A,R),T), R != waiting_room.
 % The chapter a claim refers to: the last exit before it, its room, and the last entry into
 % that room before that exit (the chapter's start).
 hitom_before(T,T1) :- hitom_claim(T), hitom_exit(_,_,T1), T1 < T.
-hitom_last_exit(T,E) :- hitom_claim(T), hitom_before(T,_), E = #max{ T1 : hitom_before(T,T1) }.
-hitom_chapter(T,R,S) :- hitom_last_exit(T,E), hitom_exit(_,R,E),
-                        S = #max{ T0 : happens(enter(_,R),T0), T0 < E }.
+hitom_last_exit(T,TE) :- hitom_claim(T), hitom_before(T,_), TE = #max{ T1 : hitom_before(T,T1) }.
+hitom_chapter(T,R,TS) :- hitom_last_exit(T,TE), hitom_exit(_,R,TE),
+                         TS = #max{ T0 : happens(enter(_,R),T0), T0 < TE }.
 % When each agent of that chapter left its room.
-hitom_left(T,A,TA) :- hitom_chapter(T,R,S), hitom_last_exit(T,E), happens(exit(A,R),TA),
-                      S < TA, TA <= E.
-% A listener distrusts a speaker who left the chapter's room before the listener did; one
-% who was not in the chapter (or left later) is trusted.
-distrust(L,S,T) :- hitom_left(T,L,TL), hitom_left(T,S,TS), TS < TL.
+hitom_left(T,A,TA) :- hitom_chapter(T,R,TS), hitom_last_exit(T,TE), happens(exit(A,R),TA),
+                      TS < TA, TA <= TE.
+% Listener B distrusts speaker A when A left the chapter's room before B did; one who was
+% not in the chapter (or left later) is trusted.
+distrust(B,A,T) :- hitom_left(T,B,TB), hitom_left(T,A,TA), TA < TB.

@@ -21,10 +21,10 @@ open(P) :- place(P).
 tomi_pair(c(A,c(B,nil)),A,B) :- chain(c(A,c(B,nil))), agent(A), agent(B), A != B.
 % Someone other than A and B (ToMi's third agent) entered room R, at any point of the story:
 % the generator applies that entrance after the whole story, with A and B as observers.
-tomi_late(C,R) :- tomi_pair(C,A,B), happens(enter(E,R),_), agent(E), E != A, E != B.
+tomi_late(C,R) :- tomi_pair(C,A,B), happens(enter(A2,R),_), agent(A2), A2 != A, A2 != B.
 % Someone entered R after the object was moved into one of R's containers: the generator
 % records the returning agent's entrance with the mover as observer, even if the mover left.
-tomi_late(C,R) :- tomi_pair(C,_,_), happens(enter(_,R),T), happens(move(_,_,P),M),
-                  in_room(P,R), M < T.
+tomi_late(C,R) :- tomi_pair(C,_,_), happens(enter(_,R),T), happens(move(_,_,P),TM),
+                  in_room(P,R), TM < T.
 % Such a chain sees every container of R at the last time point.
-obs_site(C,P,N) :- tomi_late(C,R), in_room(P,R), horizon(N).
+obs_site(C,P,T) :- tomi_late(C,R), in_room(P,R), horizon(T).
