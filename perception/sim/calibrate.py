@@ -111,9 +111,10 @@ def _mean_accuracy(model: NoiseModel, seeds: tuple[int, ...], frames: int, n_que
 
 
 def calibrate_scale(target: float = 0.98, seeds: tuple[int, ...] = CALIBRATION_SEEDS, frames: int = 2272,
-                    n_queries: int = 2000, lo: float = 0.25, hi: float = 4.0, steps: int = 7) -> Calibration:
-    """Bisect (in log scale) the difficulty factor so the reference scores ``target``."""
-    base = NoiseModel()
+                    n_queries: int = 2000, lo: float = 0.25, hi: float = 4.0, steps: int = 7,
+                    base: NoiseModel | None = None) -> Calibration:
+    """Bisect (in log scale) the difficulty factor of ``base`` so the reference scores ``target``."""
+    base = base or NoiseModel()
     probes = []
     for _ in range(steps):
         mid = float(np.sqrt(lo * hi))

@@ -46,10 +46,55 @@ def _p_detect(h: np.ndarray, vis: np.ndarray, miss: float, mid: float, nm: Noise
     return (1.0 - miss) * size * occ
 
 
-def _jitter(box: np.ndarray, nm: NoiseModel, rng: np.random.Generator, w: int, h: int) -> np.ndarray:
+def _latent(T: int, n: int, rho: float, rng: np.random.Generator) -> np.ndarray:
+    """(T, n) stationary AR(1) series of unit variance, correlation ``rho`` between frames."""
+    eps = rng.standard_normal((T, n))
+    z = np.empty((T, n))
+    z[0] = eps[0]
+    c = np.sqrt(1.0 - rho * rho)
+    for t in range(1, T):
+        z[t] = rho * z[t - 1] + c * eps[t]
+    return z
+
+
+def _bad_spells(T: int, n: int, fraction: float, length: float, rng: np.random.Generator) -> np.ndarray:
+    """(T, n) bool two-state Markov chains: True in a "bad spell" (stationary share
+    ``fraction``, mean spell ``length`` frames), started from the stationary distribution."""
+    leave = 1.0 / max(length, 1.0)
+    enter = fraction * leave / max(1.0 - fraction, 1e-9)
+    u = rng.random((T, n))
+    bad = np.empty((T, n), dtype=bool)
+    bad[0] = u[0] < fraction
+    for t in range(1, T):
+        bad[t] = np.where(bad[t - 1], u[t] >= leave, u[t] < enter)
+    return bad
+
+
+def _bursty(p: np.ndarray, t_i: np.ndarray, e_i: np.ndarray, n_ent: int, T: int, nm: NoiseModel,
+            rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray | None]:
+    """Detection probabilities lowered during each entity's bad spells, and persistent
+    jitter offsets (N, 2), when the model asks for temporally correlated errors."""
+    persistent = None
+    if nm.burst_fraction > 0:
+        bad = _bad_spells(T, n_ent, nm.burst_fraction, nm.burst_length, rng)[t_i, e_i]
+        p = np.where(bad, p * (1.0 - nm.burst_miss), p)
+    if nm.jitter_persistence > 0:
+        zx = _latent(T, n_ent, nm.jitter_corr, rng)[t_i, e_i]
+        zy = _latent(T, n_ent, nm.jitter_corr, rng)[t_i, e_i]
+        persistent = np.stack([zx, zy], axis=1)
+    return p, persistent
+
+
+def _jitter(box: np.ndarray, nm: NoiseModel, rng: np.random.Generator, w: int, h: int,
+            persistent: np.ndarray | None = None) -> np.ndarray:
     n = len(box)
-    cx = box[:, 0] + box[:, 2] / 2 + rng.standard_normal(n) * nm.jitter_centre * box[:, 2]
-    cy = box[:, 1] + box[:, 3] / 2 + rng.standard_normal(n) * nm.jitter_centre * box[:, 3]
+    ex, ey = rng.standard_normal(n), rng.standard_normal(n)
+    if persistent is not None:  # part of the offset stays with the object from frame to frame
+        a = np.sqrt(nm.jitter_persistence)
+        b = np.sqrt(1.0 - nm.jitter_persistence)
+        ex, ey = b * ex + a * persistent[:, 0], b * ey + a * persistent[:, 1]
+    cx = box[:, 0] + box[:, 2] / 2 + ex * nm.jitter_centre * box[:, 2]
+    cy = box[:, 1] + box[:, 3] / 2 + ey * nm.jitter_centre * box[:, 3]
     bw = box[:, 2] * np.exp(rng.standard_normal(n) * nm.jitter_scale)
     bh = box[:, 3] * np.exp(rng.standard_normal(n) * nm.jitter_scale)
     x0, y0 = np.clip(cx - bw / 2, 0, w), np.clip(cy - bh / 2, 0, h)
@@ -82,8 +127,11 @@ def _scores(n: int, vis: np.ndarray, nm: NoiseModel, rng: np.random.Generator) -
 def _object_rows(world: World, vt: ViewTruth, nm: NoiseModel, rng: np.random.Generator) -> dict[str, np.ndarray]:
     t_i, o_i = np.nonzero(vt.obj_reason == VISIBLE)
     box, vis = vt.obj_box[t_i, o_i], vt.obj_vis[t_i, o_i]
-    keep = rng.random(len(t_i)) < _p_detect(box[:, 3], vis, nm.miss_base, nm.size_mid, nm)
+    p, persistent = _bursty(_p_detect(box[:, 3], vis, nm.miss_base, nm.size_mid, nm), t_i, o_i,
+                            vt.obj_reason.shape[1], vt.obj_reason.shape[0], nm, rng)
+    keep = rng.random(len(t_i)) < p
     t_i, o_i, box, vis = t_i[keep], o_i[keep], box[keep], vis[keep]
+    persistent = persistent[keep] if persistent is not None else None
     n = len(t_i)
     cam = world.cameras[vt.view]
     score = _scores(n, vis, nm, rng)
@@ -93,7 +141,7 @@ def _object_rows(world: World, vt: ViewTruth, nm: NoiseModel, rng: np.random.Gen
     base = np.stack([embedding("object:" + "/".join(o.appearance), nm.feature_dim) for o in world.objects])
     return {
         "frame": t_i.astype(np.int32),
-        "box": _jitter(box, nm, rng, cam.width, cam.height),
+        "box": _jitter(box, nm, rng, cam.width, cam.height, persistent),
         "score": score,
         "label": label_idx[o_i],
         "colour": _attribute_probs(colour_idx[o_i], np.asarray(nm.colour_confusion), nm, rng),

@@ -9,7 +9,9 @@ cups share theirs, plus per-frame noise) and keypoint jitter. The generator itse
 in :mod:`perception.sim.detect`.
 
 Presets: ``clean`` (every visible thing detected exactly: for debugging), ``default``
-(calibrated, see ``docs/simulator.md``), ``hard`` (twice the default's difficulty).
+(calibrated, see ``docs/simulator.md``), ``hard`` (twice the default's difficulty),
+``bursty`` (errors correlated over time: an object is missed for runs of frames and its box
+offset persists; calibrated to the same single-view difficulty as ``default``).
 """
 
 from __future__ import annotations
@@ -70,6 +72,11 @@ class NoiseModel:
     feature_dim: int = 32
     feature_noise: float = 0.15  # L2 norm of the per-frame noise added to the unit embedding
     keypoint_sigma: float = 0.015  # fraction of the person box height
+    burst_fraction: float = 0.0  # share of frames an object spends in a "bad spell" (0: independent misses)
+    burst_length: float = 20.0  # mean length of a bad spell, frames
+    burst_miss: float = 0.9  # extra miss probability during a bad spell
+    jitter_persistence: float = 0.0  # share of the jitter variance that persists over frames
+    jitter_corr: float = 0.97  # frame-to-frame correlation of the persistent jitter
     clean: bool = False
 
     def scaled(self, k: float) -> NoiseModel:
@@ -88,7 +95,8 @@ class NoiseModel:
 
     def check(self, where: str = "noise model") -> None:
         """Raise ScenarioError for out-of-range parameters."""
-        for name in ("miss_base", "person_miss_base", "vis_min", "score_threshold"):
+        for name in ("miss_base", "person_miss_base", "vis_min", "score_threshold", "burst_fraction", "burst_miss",
+                     "jitter_persistence", "jitter_corr"):
             v = getattr(self, name)
             if not 0.0 <= v < 1.0:
                 msg = f"{where}: {name}={v}; expected a value in [0, 1)"
@@ -104,6 +112,10 @@ class NoiseModel:
 #: Calibration factor of the default preset (``docs/simulator.md``, "Calibration").
 DEFAULT_SCALE = 1.01
 
+#: Shape and calibration factor of the ``bursty`` preset.
+BURSTY_BASE = NoiseModel(burst_fraction=0.008, burst_length=25.0, burst_miss=0.9, jitter_persistence=0.6)
+BURSTY_SCALE = 0.27
+
 PRESETS: dict[str, NoiseModel] = {
     "clean": NoiseModel(miss_base=0.0, size_mid=-1e9, vis_min=0.0, vis_power=0.0, person_miss_base=0.0,
                         person_size_mid=-1e9, fp_rate=0.0, jitter_centre=0.0, jitter_scale=0.0,
@@ -112,6 +124,7 @@ PRESETS: dict[str, NoiseModel] = {
                         feature_noise=0.0, keypoint_sigma=0.0, clean=True),
     "default": NoiseModel().scaled(DEFAULT_SCALE),
     "hard": NoiseModel().scaled(2.0 * DEFAULT_SCALE),
+    "bursty": BURSTY_BASE.scaled(BURSTY_SCALE),
 }
 
 
