@@ -55,7 +55,7 @@ default_witness(A,E,T) :- happens(E,T), actor(E,A).
 default_witness(B,E,T) :- event_room(E,R,T), room_of(B,R,T).
 default_witness(B,tell(A,B,F),T) :- happens(tell(A,B,F),T).
 witnesses(A,E,T) :- default_witness(A,E,T), not perception_given, not blind(A,E,T).
-witnesses(A,E,T) :- saw(A,E,T).
+witnesses(A,E,T) :- saw(A,E,T), not blind(A,E,T).
 
 % --- appearance: look-alikes share every appearance attribute ------------------
 differ(O1,O2) :- attr(O1,K,V), object(O2), not attr(O2,K,V).
@@ -84,8 +84,11 @@ chain_last(C,A) :- sub(C,c(A,nil)).
 % Every agent of chain C witnessed event E at step T.
 all_witness(C,E,T) :- chain_first(C,A), witnesses(A,E,T), witnesses(B,E,T) : chain_agent(C,B).
 
+% The implied exit of an agent entering another room is seen like any event: by default
+% from the room left; `saw`/`blind` facts name it as exit(A,R0).
+default_witness(B,exit(A,R0),T) :- leaves(A,R0,T), room_of(B,R0,T).
 % Every agent of C saw A leave room R0 for another room at step T.
-sees_leave(C,A,T) :- leaves(A,R0,T), chain(C), room_of(B,R0,T) : chain_agent(C,B).
+sees_leave(C,A,T) :- leaves(A,R0,T), chain(C), witnesses(B,exit(A,R0),T) : chain_agent(C,B).
 
 % --- observation ------------------------------------------------------------------
 % Look-around: at 0, and after an agent of C enters R with every agent of C then in R.

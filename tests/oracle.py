@@ -388,7 +388,7 @@ def _observations(w: _World, c: tuple[str, ...], judged: list[Judged]
             rooms.add(a[1])  # checked against the state at t+1 in _observe
         elif name == "peek" and c == (a[0],):
             (sites if a[1] in w.scenario.places else peeked).add(a[1])
-        elif name == "reveal" and members <= j.present:  # reading: by presence, not witnessing
+        elif name == "reveal" and members <= j.witnesses:  # semantics: the reveal's witnesses
             sites.add(a[0])
     return rooms, sites, peeked
 

@@ -292,7 +292,7 @@ def _hook_on_reveal(sc: Scenario, perception: Perception) -> bool:
 #: Known, reported disagreements (notes/differential.md) that the CI property test skips
 #: while they are open, each with a strict-xfail reproduction below (it XPASSes, and so
 #: fails, once the engine or the page changes; then the mask goes). D1 was fixed (274bc80).
-MASKS = {"P2": _hook_on_implied_exit, "P3": _hook_on_reveal}
+MASKS: dict = {}  # P2, P3 resolved by the lead (engine: implied-exit hooks; page: reveal by witnessing)
 N_EXAMPLES = int(os.environ.get("DIFF_EXAMPLES", "500"))
 
 
@@ -314,7 +314,6 @@ def _two_rooms(events: list[str]) -> Scenario:
                     events=tuple(Event(t, term(e)) for t, e in enumerate(events)))
 
 
-@pytest.mark.xfail(reason="P2: the engine ignores blind/saw on an implied exit", strict=True)
 def test_p2_blind_to_an_implied_exit() -> None:
     sc = _two_rooms(["enter(ann,r2)"])
     hooks = Perception(blind=frozenset({("bob", term("exit(ann,r1)"), 0)}))
@@ -322,8 +321,6 @@ def test_p2_blind_to_an_implied_exit() -> None:
     assert not bad, report(sc, bad, hook_facts(frozenset(), hooks))
 
 
-@pytest.mark.xfail(reason="P3: reveal observed by witnesses (engine) or by presence (page)",
-                   strict=True)
 def test_p3_saw_a_reveal_from_outside() -> None:
     sc = _two_rooms(["enter(bob,r2)", "reveal(p1)"])
     hooks = Perception(saw=frozenset({("bob", term("reveal(p1)"), 1)}))
@@ -331,8 +328,6 @@ def test_p3_saw_a_reveal_from_outside() -> None:
     assert not bad, report(sc, bad, hook_facts(frozenset(), hooks))
 
 
-@pytest.mark.xfail(reason="D6: a claim about room(A) beats the clearing by an implied exit",
-                   strict=True)
 def test_d6_implied_exit_wins_over_a_claim_at_the_same_step() -> None:
     sc = Scenario("d6", ("ann", "bob", "cat"), ("r1", "r2"), {"p1": PlaceSpec("r1")}, {},
                   init=(term("in(ann,r1)"), term("in(bob,r1)"), term("in(cat,r1)")),
