@@ -30,7 +30,7 @@ from concurrent.futures import ProcessPoolExecutor
 import clingo
 import clingo.ast as cast
 
-from kb.errors import InconsistentRulesError
+from kb.errors import InconsistentRulesError, RuleFileError
 from kb.facts import chain_term, scenario_facts, symbol_to_value
 from kb.scenario import validate
 from queries.stories.answer import StoryAnswer, rules_once
@@ -135,12 +135,19 @@ def answer_batch(stories: Sequence[Story], rules: Sequence[RuleFile] = ()) -> li
     """Answers to every question of ``stories``, in order, from one ground-and-solve."""
     for story in stories:
         validate(story.scenario)
-    ctl = clingo.Control(["--enum-mode=cautious", "0", "--warn=none"])
-    with cast.ProgramBuilder(ctl) as builder:
-        for stm in _indexed(tuple(rules)):
-            builder.add(stm)
-    ctl.add("base", [], ASK_RULES + batch_program(stories))
-    ctl.ground([("base", [])])
+    messages: list[str] = []
+    ctl = clingo.Control(["--enum-mode=cautious", "0", "--warn=none"],
+                         logger=lambda _code, msg: messages.append(msg))
+    try:
+        with cast.ProgramBuilder(ctl) as builder:
+            for stm in _indexed(tuple(rules)):
+                builder.add(stm)
+        ctl.add("base", [], ASK_RULES + batch_program(stories))
+        ctl.ground([("base", [])])
+    except RuntimeError:
+        names = ", ".join(f.name for f in rules) or "the core rule files"
+        detail = " ".join(m.strip().replace("\n", " ") for m in messages) or "clingo error"
+        raise RuleFileError(f"grounding failed ({names}): {detail}") from None
     found: dict[tuple[int, int], set[str]] = {}
     last: list[clingo.Symbol] = []
     result = ctl.solve(on_model=lambda m: last.__setitem__(slice(None), m.symbols(shown=True)))

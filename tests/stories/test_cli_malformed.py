@@ -42,3 +42,17 @@ def test_hitom_malformed_exits_2(script_runner, tmp_path: Path, text: str, messa
     assert result.stdout == ""
     assert message in result.stderr
     assert "Traceback" not in result.stderr
+
+
+@pytest.mark.parametrize("batch", ["1", "200"])
+def test_unsafe_rule_file_exits_2(script_runner, tmp_path: Path, batch: str) -> None:
+    rules = tmp_path / "unsafe.lp"
+    rules.write_text("foo(X) :- not bar(X).\n")
+    story = tmp_path / "s.txt"
+    story.write_text("1 Ann entered the den.\n2 The x is in the box.\n"
+                     "3 Where is the x really?\tbox\t1\n")
+    result = script_runner.run(["beliefkb", "tomi", str(story), "--rules", str(rules),
+                                "--batch", batch])
+    assert result.returncode == 2
+    assert "unsafe" in result.stderr
+    assert "Traceback" not in result.stderr
