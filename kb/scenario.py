@@ -25,7 +25,7 @@ from kb.model import (
     Term,
 )
 
-__all__ = ["load_scenario", "parse_term", "validate"]
+__all__ = ["fluent_key", "load_scenario", "parse_term", "validate"]
 
 NAME = re.compile(r"[a-z][A-Za-z0-9_]*\Z")
 #: Sort of each argument of each event and fluent ('fluent' = a nested fluent term).
@@ -290,17 +290,36 @@ def validate(scenario: Scenario) -> None:
     if missing:
         raise ScenarioError(f"{src}: initial: no initial place for object(s) {', '.join(missing)}; "
                             "give each object an initial.at (place) or initial.held (agent)")
+    seen_keys: dict[tuple[tuple[str, ...], str], Term] = {}
     for chain, term in scenario.beliefs:
         for agent in chain:
             if agent not in sorts["agent"]:
                 raise ScenarioError(f"{src}: beliefs: {did_you_mean(agent, sorts['agent'], 'agent')}")
         _check_term(term, sorts, scenario, f"{src}: beliefs")
+        key = (chain, fluent_key(term))
+        if key in seen_keys:
+            raise ScenarioError(f"{src}: beliefs: chain [{', '.join(chain)}] has two initial beliefs "
+                                f"for {key[1]}: {seen_keys[key]} and {term}; give one")
+        seen_keys[key] = term
     for event in scenario.events:
         where = event.where or f"{src}: step {event.time}"
         if event.term.name not in EVENT_ARITY:
             raise ScenarioError(f"{where}: unknown event '{event.term.name}'; known events: "
                                 f"{', '.join(sorted(EVENT_ARITY))}")
         _check_term(event.term, sorts, scenario, where)
+
+
+def fluent_key(term: Term) -> str:
+    """The key of a fluent (docs/semantics.md): ``loc(O)``, ``room(A)`` or ``val(O,K)``.
+
+    >>> fluent_key(Term("held", ("cup", "anne")))
+    'loc(cup)'
+    """
+    if term.name in ("at", "held"):
+        return f"loc({term.args[0]})"
+    if term.name in ("in", "out"):
+        return f"room({term.args[0]})"
+    return f"val({term.args[0]},{term.args[1]})"
 
 
 def _unique_names(scenario: Scenario, sorts: dict[str, set[str]]) -> None:

@@ -115,3 +115,13 @@ def test_suite_warns_about_failed_preconditions(script_runner, tmp_path):
     case.write_text(Path(SALLY).read_text().replace("take(anne, marble)", "take(sally, marble)"))
     result = script_runner.run(["beliefkb", "suite", str(tmp_path)])
     assert "warning: step 2: take(sally,marble) failed (out_of_reach(marble))" in result.stdout
+
+
+def test_two_initial_beliefs_for_one_key_are_refused(script_runner, tmp_path):
+    path = tmp_path / "two.yaml"
+    text = Path(SALLY).read_text().replace("events:", "beliefs:\n  - {chain: [sally], believe: 'at(marble,box)'}\n"
+                                         "  - {chain: [sally], believe: 'held(marble,anne)'}\nevents:")
+    path.write_text(text)
+    result = script_runner.run(["beliefkb", "query", str(path), "at(marble,P)"])
+    assert result.returncode == 2
+    assert "beliefs: chain [sally] has two initial beliefs for loc(marble)" in result.stderr
