@@ -202,7 +202,12 @@ def noise_check_cmd(noise: str, seeds: str, frames: int, queries: int, calibrate
     except ValueError as err:
         raise click.BadParameter(f"found {seeds!r}; expected integers separated by commas", param_hint="--seeds") from err
     if calibrate:
-        cal = calibrate_scale(seeds=seed_list, frames=frames, n_queries=queries)
+        from perception.sim.noise import BURSTY_BASE, NoiseModel
+
+        bases = {"default": NoiseModel(), "bursty": BURSTY_BASE}
+        if noise not in bases:
+            raise click.BadParameter(f"found {noise!r}; --calibrate works on {sorted(bases)}", param_hint="--noise")
+        cal = calibrate_scale(seeds=seed_list, frames=frames, n_queries=queries, base=bases[noise])
         for k, acc in cal.probes:
             click.echo(f"scale={k} accuracy={acc}")
         click.echo(f"best scale={cal.scale} accuracy={cal.accuracy}")
