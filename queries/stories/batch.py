@@ -157,6 +157,8 @@ def answer_batch(stories: Sequence[Story], rules: Sequence[RuleFile] = ()) -> li
             f"{stories[-1].scenario.name}: the rules are inconsistent for one of them "
             "(solve them one by one, without --batch, to find which)")
     for atom in last:
+        if atom.name != "answer" or len(atom.arguments) != 3:
+            continue  # atoms a user's rule file shows
         k, i, value = atom.arguments
         found.setdefault((k.number, i.number), set()).add(symbol_to_value(value))
     answers = []

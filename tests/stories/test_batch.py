@@ -60,3 +60,12 @@ def test_every_atom_gets_the_story_argument() -> None:
     defined = {str(s) for s in index_rules(()) if s.ast_type == cast.ASTType.Defined}
     assert "#defined need/3." in defined  # need/2 in belief.lp, plus the story
     assert "#defined distrust/4." in defined
+
+
+def test_atoms_shown_by_a_user_rule_file_are_ignored(tmp_path: Path) -> None:
+    extra = tmp_path / "show.lp"
+    extra.write_text("shown(X) :- agent(X).\n#show shown/1.\n")
+    stories = read_tomi(FIXTURES / "tomi_sample.txt")[:2]
+    rules = load_rules([benchmark_rules("tomi"), str(extra)])
+    assert [a.answer for a in answer_batch(stories, rules)] == [
+        a.answer for s in stories for a in answer_story(s, rules)]
