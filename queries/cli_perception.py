@@ -63,11 +63,13 @@ def _progress(steps: Iterator, length: int, hide: bool, label: str) -> Iterator:
 @click.option("--sync", type=click.Choice(["index", "timestamp"]), default="index", show_default=True)
 @click.option("--strict", is_flag=True, help="Refuse views of different lengths instead of truncating.")
 @click.option("--fps", type=float, default=30.0, show_default=True, help="Frame rate of image folders.")
+@click.option("--plate", "plates", multiple=True, type=click.Path(path_type=Path),
+              help="Built-in detector: an empty-room image per view (repeat, in view order).")
 @click.option("--output-file", "-o", required=True, type=click.Path(path_type=Path), help="JSON Lines output.")
 @click.option("--hide-progress", is_flag=True)
-def detect(views: tuple[Path, ...], detector_yaml: Path, pose_yaml: Path | None, reid_yaml: Path | None,
-           attr_yaml: Path | None, sync: str, strict: bool, fps: float, output_file: Path,
-           hide_progress: bool) -> None:
+def detect(views: tuple[Path, ...], detector_yaml: Path | None, pose_yaml: Path | None, reid_yaml: Path | None,
+           attr_yaml: Path | None, sync: str, strict: bool, fps: float, plates: tuple[Path, ...],
+           output_file: Path, hide_progress: bool) -> None:
     """Detect cups and people in VIEWS (video files or image folders, one per view).
 
     The built-in OpenCV detector runs unless --detector gives a user ONNX model
@@ -83,7 +85,7 @@ def detect(views: tuple[Path, ...], detector_yaml: Path, pose_yaml: Path | None,
     from perception.readers import open_view, synchronise
 
     sources = [open_view(path, view, fps) for view, path in enumerate(views)]
-    run = _builtin_runner(sources) if detector_yaml is None else _onnx_runner(
+    run = _builtin_runner(sources, plates) if detector_yaml is None else _onnx_runner(
         detector_yaml, pose_yaml, reid_yaml, attr_yaml)
     report, steps = synchronise(sources, by=sync, policy="strict" if strict else "truncate")
     click.echo(report.describe())
@@ -91,10 +93,10 @@ def detect(views: tuple[Path, ...], detector_yaml: Path, pose_yaml: Path | None,
     click.echo(f"{count} records written to {output_file}")
 
 
-def _builtin_runner(sources):  # type: ignore[no-untyped-def]
+def _builtin_runner(sources, plates):  # type: ignore[no-untyped-def]
     from perception.detect.run import detectors_for_views, run_builtin
 
-    detectors = detectors_for_views(sources)
+    detectors = detectors_for_views(sources, plates=plates)
     return lambda steps: run_builtin(steps, detectors)
 
 

@@ -4,7 +4,11 @@ from __future__ import annotations
 
 import logging
 from collections.abc import Iterable, Iterator, Sequence
+from pathlib import Path
 
+import cv2
+
+from kb.errors import PerceptionInputError
 from perception.detect.background import BackgroundModel
 from perception.detect.builtin import BuiltinDetector, BuiltinParams
 from perception.readers import Frame, FrameSource
@@ -15,15 +19,32 @@ log = logging.getLogger(__name__)
 __all__ = ["detectors_for_views", "run_builtin"]
 
 
-def detectors_for_views(sources: Sequence[FrameSource], samples: int = 25,
-                        params: BuiltinParams | None = None) -> dict[int, BuiltinDetector]:
-    """One :class:`BuiltinDetector` per view, its background the median of ``samples`` frames."""
+def detectors_for_views(sources: Sequence[FrameSource], samples: int = 25, params: BuiltinParams | None = None,
+                        plates: Sequence[Path] = ()) -> dict[int, BuiltinDetector]:
+    """One :class:`BuiltinDetector` per view.
+
+    The background is the empty-room image ``plates[i]`` of view ``i`` when given
+    (recommended: people who stand still do not vanish into it), else the median
+    of ``samples`` frames sampled over the view.
+    """
+    if plates and len(plates) != len(sources):
+        raise PerceptionInputError(f"--plate: {len(plates)} images for {len(sources)} views; "
+                                   "expected one empty-room image per view, in view order")
+    bg_params = params.background if params else None
     out = {}
-    for source in sources:
-        frames = source.sample(samples)
-        log.info("view %d: background from the median of %d frames of %s", source.view, len(frames), source.path)
-        out[source.view] = BuiltinDetector(BackgroundModel.from_frames(frames, params.background if params else None),
-                                           params)
+    for i, source in enumerate(sources):
+        if plates:
+            image = cv2.imread(str(plates[i]), cv2.IMREAD_COLOR)
+            if image is None:
+                raise PerceptionInputError(f"{plates[i]}: unreadable or corrupt image (empty-room plate of "
+                                           f"view {source.view})")
+            background = BackgroundModel(image, bg_params, is_plate=True)
+        else:
+            frames = source.sample(samples)
+            log.info("view %d: background from the median of %d frames of %s", source.view, len(frames),
+                     source.path)
+            background = BackgroundModel.from_frames(frames, bg_params)
+        out[source.view] = BuiltinDetector(background, params)
     return out
 
 

@@ -97,3 +97,26 @@ def test_detect_builtin_by_default(script_runner, tmp_path):
     assert all(max(r["attributes"]["colour"], key=r["attributes"]["colour"].get) == "red" for r in cups)
     assert [r["frame"] for r in people] == [5, 6]
     assert [r["frame"] for r in poses] == [5, 6]
+
+
+def test_detect_builtin_with_plate(script_runner, tmp_path):
+    from synthetic import background, draw_cup, draw_person
+
+    folder = tmp_path / "cam"
+    folder.mkdir()
+    for i in range(3):      # the person never moves: a median background would swallow them
+        image = background()
+        draw_cup(image, 250, 262, "red")
+        draw_person(image, 120, 150, 220)
+        cv2.imwrite(str(folder / f"{i}.png"), image)
+    cv2.imwrite(str(tmp_path / "plate.png"), background())
+    out = tmp_path / "dets.jsonl"
+    args = ["beliefkb", "perception", "detect", str(folder), "-o", str(out), "--hide-progress"]
+    result = script_runner.run([*args, "--plate", str(tmp_path / "plate.png")])
+    assert result.returncode == 0, result.stderr
+    rows = [json.loads(line) for line in out.read_text().splitlines()]
+    assert [r["frame"] for r in rows if r.get("label") == "person"] == [0, 1, 2]
+    assert [r["frame"] for r in rows if r.get("label") == "cup"] == [0, 1, 2]
+    bad = script_runner.run([*args, "--plate", str(tmp_path / "plate.png"), "--plate", str(tmp_path / "x.png")])
+    assert bad.returncode == 2
+    assert "--plate: 2 images for 1 views; expected one empty-room image per view" in bad.stderr
