@@ -162,7 +162,7 @@ def script_cmd(seed: int, frames: int, paper: str | None) -> None:
     name: random_3
     description: random scene, seed ...
     """
-    import yaml  # type: ignore[import-untyped]
+    import yaml
 
     from perception.sim.randomscript import random_script
     from perception.sim.scene import paper_script
