@@ -4,7 +4,8 @@
 % Reads:     place/1, in_room/2, agent/1, happens/2, horizon/1; chain/1 (perception.lp)
 % Constants: none
 % Paper:     extension: benchmark conventions, documented in docs/benchmarks.md
-% Tested by: tests/stories/test_benchmark_rules.py, tests/stories/test_golden.py
+% Tested by: tests/stories/test_benchmark_rules.py, tests/stories/test_tomi_differential.py,
+%            tests/stories/test_golden.py
 %
 % Loaded by `beliefkb tomi` unless --strict. Neither rule is perceptual access as the core
 % defines it; both restate how ToMi's generator computed its labels.
