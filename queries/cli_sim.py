@@ -122,8 +122,9 @@ def scene_cmd(script: str, seed: int, views: str, frames: int, noise: str, rende
 @click.argument("scene_dir", type=click.Path(exists=True, file_okay=False, path_type=Path))
 @click.option("--mode", type=click.Choice(["video", "png"]), default="video", show_default=True)
 @click.option("--motion-blur", is_flag=True, help="Average each frame with the previous one.")
+@click.option("--masks", is_flag=True, help="Also write 16-bit instance label PNGs (viewK/masks/).")
 @click.option("--hide-progress", is_flag=True)
-def render_cmd(scene_dir: Path, mode: str, motion_blur: bool, hide_progress: bool) -> None:
+def render_cmd(scene_dir: Path, mode: str, motion_blur: bool, masks: bool, hide_progress: bool) -> None:
     """Render the views of an existing SCENE_DIR (re-simulated from its script.yaml).
 
     Prints the path of each view's video or frame folder.
@@ -145,7 +146,7 @@ def render_cmd(scene_dir: Path, mode: str, motion_blur: bool, hide_progress: boo
     opt = RenderOptions(seed=seed, motion_blur=motion_blur)
     with _progress(len(cams), "rendering views", hide_progress) as bar:
         for v in range(len(cams)):
-            out = render_view(scene.timeline, v, scene_dir / f"view{v}", mode, opt)
+            out = render_view(scene.timeline, v, scene_dir / f"view{v}", mode, opt, masks=masks)
             bar.update(1)
             click.echo(str(out))
 

@@ -26,7 +26,7 @@ from perception.sim.timeline import Timeline
 
 log = logging.getLogger(__name__)
 
-__all__ = ["RenderOptions", "ViewRenderer", "render_scene", "video_codec"]
+__all__ = ["RenderOptions", "ViewRenderer", "render_scene", "render_view", "video_codec", "write_masks"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -213,11 +213,25 @@ def video_codec(path: Path) -> int:
     return cv2.VideoWriter_fourcc(*codes[path.suffix])
 
 
+def write_masks(r: ViewRenderer, out: Path, frames: range) -> Path:
+    """16-bit PNG instance labels ``out/masks/NNNNNN.png`` (see :mod:`perception.sim.masks`)."""
+    from perception.sim.masks import label_frame
+
+    d = out / "masks"
+    d.mkdir(parents=True, exist_ok=True)
+    for f in frames:
+        cv2.imwrite(str(d / f"{f:06d}.png"), label_frame(r, f))
+    return d
+
+
 def render_view(tl: Timeline, view: int, out: Path, mode: str = "video", options: RenderOptions | None = None,
-                frames: range | None = None) -> Path:
-    """Render one view to ``out/video.mp4`` (mode ``video``) or ``out/frames/NNNNNN.png``."""
+                frames: range | None = None, masks: bool = False) -> Path:
+    """Render one view to ``out/video.mp4`` (mode ``video``) or ``out/frames/NNNNNN.png``;
+    with ``masks`` also the instance label images ``out/masks/NNNNNN.png``."""
     r = ViewRenderer(tl, view, options)
     frames = frames or range(tl.n_frames)
+    if masks:
+        write_masks(r, out, frames)
     if mode == "png":
         d = out / "frames"
         d.mkdir(parents=True, exist_ok=True)

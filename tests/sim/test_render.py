@@ -59,3 +59,25 @@ def test_video_file_is_written(tmp_path: Path, scene) -> None:
 def test_png_folder(tmp_path: Path, scene) -> None:
     d = render_view(scene.timeline, 1, tmp_path, "png", frames=range(3))
     assert sorted(p.name for p in d.iterdir()) == ["000000.png", "000001.png", "000002.png"]
+
+
+def test_instance_masks_match_the_picture(scene) -> None:
+    from perception.sim.api import track_id
+    from perception.sim.masks import label_frame
+
+    r = ViewRenderer(scene.timeline, 1, RenderOptions(noise_sigma=0.0, light_amplitude=0.0))
+    f = 250
+    labels, img = label_frame(r, f), r.frame(f).astype(float)
+    vt = scene.truths[1]
+    checked = 0
+    for o in np.flatnonzero((vt.obj_reason[f] == VISIBLE) & (vt.obj_vis[f] > 0.95)):
+        mine = labels == track_id(scene.world, "object", int(o))
+        x, y, w, h = vt.obj_box[f, o]
+        assert mine[int(y + h / 2), int(x + w / 2)]
+        want = np.array(BGR[scene.world.objects[o].attr("colour")], float)
+        others = [np.array(c, float) for n, c in BGR.items() if n != scene.world.objects[o].attr("colour")]
+        med = np.median(img[mine], axis=0)
+        assert np.linalg.norm(med - want) < min(np.linalg.norm(med - c) for c in others)
+        checked += 1
+    assert checked >= 3
+    assert labels.dtype == np.uint16
