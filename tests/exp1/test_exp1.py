@@ -1,0 +1,87 @@
+"""Experiment 1 harness: query sampling, the scoring rule, Table I, the CLI's JSON."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from kb.fusion.config import FusionConfig
+from queries import exp1
+
+
+@pytest.fixture(scope="module")
+def scene():  # type: ignore[no-untyped-def]
+    from perception.sim.api import build_scene
+    from perception.sim.randomscript import random_script
+
+    return build_scene(random_script(7, frames=400), seed=7, frames=400)
+
+
+def test_queries_show_the_object_at_t_and_some_view_at_tq(scene) -> None:  # type: ignore[no-untyped-def]
+    q = exp1.sample_queries(scene, 300, np.random.default_rng(0))
+    assert len(q) == 300
+    for k, o, t, tq, b in zip(q.view, q.obj, q.t, q.t_q, q.box, strict=True):
+        assert scene.truths[k].obj_vis[t, o] >= exp1.MIN_VISIBILITY
+        assert np.array_equal(b, scene.truths[k].obj_box[t, o])
+        assert max(vt.obj_vis[tq, o] for vt in scene.truths) >= exp1.MIN_VISIBILITY
+
+
+def test_interaction_counts_match_the_scene(scene) -> None:  # type: ignore[no-untyped-def]
+    q = exp1.sample_queries(scene, 200, np.random.default_rng(1))
+    names = [o.name for o in scene.world.objects]
+    for o, t, tq, between, total in zip(q.obj, q.t, q.t_q, q.interactions, q.scene_interactions, strict=True):
+        lo, hi = min(t, tq), max(t, tq)
+        name = names[o]
+        assert total == scene.interactions(name)
+        assert between == scene.interactions(name, hi + 1) - scene.interactions(name, lo + 1)
+    assert q.scene_interactions.max() >= 1  # the scene has handled cups
+
+
+def test_score_accepts_either_visible_view_and_rejects_bad_boxes(scene) -> None:  # type: ignore[no-untyped-def]
+    q = exp1.sample_queries(scene, 200, np.random.default_rng(2))
+    views = np.full(len(q), -1)
+    boxes = np.zeros((len(q), 4))
+    for i, (o, tq) in enumerate(zip(q.obj, q.t_q, strict=True)):
+        shown = [v for v, vt in enumerate(scene.truths) if vt.obj_reason[tq, o] == exp1.VISIBLE]
+        views[i] = shown[-1]  # the last view showing it, not necessarily the query's
+        boxes[i] = scene.truths[views[i]].obj_box[tq, o]
+    assert exp1.score(scene, q, views, boxes).all()
+    shifted = boxes + np.array([1.0, 0.0, 0.0, 0.0]) * boxes[:, 2:3]  # one box width right
+    assert not exp1.score(scene, q, views, shifted).any()
+    assert not exp1.score(scene, q, np.full(len(q), -1), boxes).any()
+
+
+def test_run_scene_and_table(scene) -> None:  # type: ignore[no-untyped-def]
+    part = exp1.run_scene(scene, 150, FusionConfig(), seed=0)
+    tab = exp1.table([part])
+    assert tab["queries"] == 150 and sum(tab["counts"].values()) == 150
+    for name in ("joint", "without_humans"):
+        assert part[name].dtype == bool and len(part[name]) == 150
+        assert tab[name]["overall"] == pytest.approx(part[name].mean())
+    # untouched cups on a short scene are mostly found (the fusion works, not a stub)
+    untouched = part["scene"] == 0
+    assert part["joint"][untouched].mean() > 0.7
+
+
+def test_cli_json_layout(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    from queries.cli import _attach, cli
+
+    _attach()
+    out = tmp_path / "t1.json"
+    result = CliRunner().invoke(cli, ["bench", "exp1", "--seed", "3", "--scenes", "1", "--frames", "200",
+                                      "--queries", "60", "--hide-progress", "--json", str(out)])  # fmt: skip
+    assert result.exit_code == 0, result.output
+    data = json.loads(out.read_text())
+    assert data["queries"] == 60
+    for name in ("joint", "without_humans"):
+        assert set(data[name]) == {"0", "1", "2", "3", "overall"}
+    assert "joint parsing acc." in result.output
+
+
+def test_cli_needs_exactly_one_source() -> None:
+    from queries.cli import main
+
+    assert main(["bench", "exp1"]) == 2
