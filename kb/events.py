@@ -1,0 +1,210 @@
+"""Event extraction: from the joint parse graph (or any tracks) to the rule base's scenario.
+
+The joint parse graph is summarised as a :class:`ParsedScene`: runs of unchanged object
+state (held by an agent / at a place, :class:`kb.fusion.states.StateRun`), each agent's room
+per frame, and each object's appearance (majority vote of attribute probabilities,
+:func:`vote_attributes`). :func:`extract_events` turns it into a :class:`kb.model.Scenario`
+with one step per extracted event (``enter``, ``exit``, ``take``, ``put``, ``move``) and keeps
+the frame of each step and a confidence per event (:class:`Extraction`), so the same belief
+rules answer video and stories. Witnessing is left to the rule base's default (co-presence in
+the extracted rooms), which is what the simulator's ground truth uses too.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from kb.fusion.states import UNKNOWN, StateRun
+from kb.model import Event, ObjectSpec, PlaceSpec, Scenario, Term
+
+log = logging.getLogger(__name__)
+
+__all__ = ["Extraction", "ParsedScene", "extract_events", "room_runs", "vote_attributes"]
+
+#: Order of events extracted at the same frame: rooms are entered first, left last.
+_ORDER = {"enter": 0, "take": 1, "put": 2, "move": 3, "exit": 4}
+
+
+@dataclass(frozen=True, slots=True)
+class ParsedScene:
+    """What event extraction reads from a parse graph.
+
+    Attributes
+    ----------
+    objects : dict[str, dict[str, str]]
+        Object name -> appearance attributes (e.g. ``{"colour": "red", "material": "paper"}``).
+    runs : tuple[StateRun, ...]
+        Object state runs; ``entity`` indexes ``tuple(objects)``, ``value`` is an agent
+        name (``held``) or a place name or ``"unknown"`` (``at``).
+    agents : tuple[str, ...]
+        Agent names, the columns of ``agent_room``.
+    agent_room : numpy.ndarray
+        (T, A) int room index into ``rooms`` per frame, -1 in no room (or unseen).
+    rooms : tuple[str, ...]
+    places : dict[str, PlaceSpec]
+    """
+
+    name: str
+    objects: dict[str, dict[str, str]]
+    runs: tuple[StateRun, ...]
+    agents: tuple[str, ...]
+    agent_room: np.ndarray
+    rooms: tuple[str, ...]
+    places: dict[str, PlaceSpec]
+
+
+@dataclass(frozen=True, slots=True)
+class Extraction:
+    """The scenario, the frame of each step (``frames[s]``) and each event's confidence."""
+
+    scenario: Scenario
+    frames: tuple[int, ...]
+    confidence: tuple[float, ...]
+
+    def step_at(self, frame: int) -> int:
+        """The time point of the state at ``frame``: after every event at frames <= ``frame``."""
+        return int(np.searchsorted(np.asarray(self.frames, dtype=np.int64), frame, side="right"))
+
+
+def vote_attributes(probs: dict[str, np.ndarray], classes: dict[str, Sequence[str]]) -> dict[str, str]:
+    """Majority vote over detections: per key, the class most often the arg-max.
+
+    ``probs[key]`` is (N, C) attribute probabilities of the N detections of one entity.
+
+    >>> vote_attributes({"colour": np.array([[0.9, 0.1], [0.2, 0.8], [0.7, 0.3]])},
+    ...                 {"colour": ("red", "blue")})
+    {'colour': 'red'}
+    """
+    out = {}
+    for key, p in probs.items():
+        if len(p) == 0:
+            continue
+        votes = np.bincount(np.asarray(p).argmax(axis=1), minlength=len(classes[key]))
+        out[key] = str(classes[key][int(votes.argmax())])
+    return out
+
+
+def room_runs(rooms: np.ndarray, min_frames: int = 10) -> list[tuple[int, int, int]]:
+    """(room, start, end) runs of a (T,) room sequence; runs shorter than ``min_frames`` are
+    absorbed by the previous run (tracking flicker, doorway frames).
+
+    >>> room_runs(np.array([0] * 20 + [-1] * 3 + [0] * 20 + [1] * 15))
+    [(0, 0, 43), (1, 43, 58)]
+    """
+    edges = np.flatnonzero(np.diff(rooms)) + 1
+    bounds = [0, *edges.tolist(), len(rooms)]
+    runs: list[list[int]] = []
+    for a, b in zip(bounds[:-1], bounds[1:], strict=True):
+        r = int(rooms[a])
+        if runs and (b - a < min_frames or runs[-1][0] == r):
+            runs[-1][2] = b
+        else:
+            runs.append([r, a, b])
+    merged: list[list[int]] = []
+    for r in runs:
+        if merged and merged[-1][0] == r[0]:
+            merged[-1][2] = r[2]
+        else:
+            merged.append(r)
+    return [(r, a, b) for r, a, b in merged]
+
+
+def _agent_events(parsed: ParsedScene, min_frames: int) -> tuple[list[Term], list[tuple[int, Term, float]]]:
+    init: list[Term] = []
+    events: list[tuple[int, Term, float]] = []
+    for j, agent in enumerate(parsed.agents):
+        runs = room_runs(parsed.agent_room[:, j], min_frames)
+        if not runs:
+            init.append(Term("out", (agent,)))
+            continue
+        first = runs[0][0]
+        init.append(Term("in", (agent, parsed.rooms[first])) if first >= 0 else Term("out", (agent,)))
+        for (r0, a0, b0), (r1, a1, b1) in zip(runs[:-1], runs[1:], strict=True):
+            conf = min(1.0, min(b0 - a0, b1 - a1) / 30.0)
+            if r0 >= 0:
+                events.append((a1, Term("exit", (agent, parsed.rooms[r0])), conf))
+            if r1 >= 0:
+                events.append((a1, Term("enter", (agent, parsed.rooms[r1])), conf))
+    return init, events
+
+
+def _smooth(runs: list[StateRun], min_frames: int) -> list[StateRun]:
+    """Merge equal neighbours, drop runs shorter than ``min_frames`` (all kept if all are
+    short), merge again."""
+
+    def merge(rs: list[StateRun]) -> list[StateRun]:
+        out: list[StateRun] = []
+        for r in rs:
+            if out and (out[-1].relation, out[-1].value) == (r.relation, r.value):
+                out[-1] = StateRun(r.entity, r.relation, r.value, out[-1].start, r.end)
+            else:
+                out.append(r)
+        return out
+
+    runs = merge(runs)
+    return merge([r for r in runs if r.end - r.start >= min_frames] or runs)
+
+
+def _object_events(parsed: ParsedScene, min_frames: int) -> tuple[list[Term], list[tuple[int, Term, float]]]:
+    names = tuple(parsed.objects)
+    init: list[Term] = []
+    events: list[tuple[int, Term, float]] = []
+    by_obj: dict[int, list[StateRun]] = {}
+    for r in parsed.runs:
+        if r.relation == "at" and r.value == UNKNOWN:
+            continue
+        by_obj.setdefault(r.entity, []).append(r)
+    for ent, runs in by_obj.items():
+        o = names[ent]
+        runs = _smooth(sorted(runs, key=lambda r: r.start), min_frames)
+        if not runs:
+            continue
+        first = runs[0]
+        init.append(Term("held", (o, first.value)) if first.relation == "held" else Term("at", (o, first.value)))
+        for prev, cur in zip(runs[:-1], runs[1:], strict=True):
+            if (prev.relation, prev.value) == (cur.relation, cur.value):
+                continue
+            conf = min(1.0, min(prev.end - prev.start, cur.end - cur.start) / 30.0)
+            if cur.relation == "held":
+                if prev.relation == "held":
+                    continue  # hand-over between agents: not in the vocabulary
+                events.append((cur.start, Term("take", (cur.value, o)), conf))
+            elif prev.relation == "held":
+                events.append((cur.start, Term("put", (prev.value, o, cur.value)), conf))
+            else:
+                actor = _nearest_actor(parsed, cur.value, cur.start)
+                if actor is not None:
+                    events.append((cur.start, Term("move", (actor, o, cur.value)), 0.5 * conf))
+    return init, events
+
+
+def _nearest_actor(parsed: ParsedScene, place: str, frame: int) -> str | None:
+    """Some agent in the place's room at ``frame`` (the first by name), None if nobody."""
+    room = parsed.rooms.index(parsed.places[place].room)
+    here = [a for j, a in enumerate(parsed.agents) if parsed.agent_room[frame, j] == room]
+    return min(here) if here else None
+
+
+def extract_events(parsed: ParsedScene, min_frames: int = 10) -> Extraction:
+    """The scenario of a parsed scene: one step per event, in frame order.
+
+    Object state runs and room runs shorter than ``min_frames`` are treated as tracking
+    flicker and merged into their neighbours before events are read off.
+    """
+    a_init, a_events = _agent_events(parsed, min_frames)
+    o_init, o_events = _object_events(parsed, min_frames)
+    rows = sorted(a_events + o_events, key=lambda e: (e[0], _ORDER[e[1].name], str(e[1])))
+    events = tuple(Event(s, term, f"frame {f}") for s, (f, term, _) in enumerate(rows))
+    placed = {str(t.args[0]) for t in o_init}
+    objects = {o: ObjectSpec(appearance=dict(attrs)) for o, attrs in parsed.objects.items() if o in placed}
+    scenario = Scenario(
+        name=parsed.name, agents=tuple(parsed.agents), rooms=tuple(parsed.rooms),
+        places=dict(parsed.places), objects=objects, init=tuple(a_init + o_init), events=events,
+        source="video",
+    )  # fmt: skip
+    log.info("%s: %d events from %d object runs", parsed.name, len(events), len(parsed.runs))
+    return Extraction(scenario, tuple(f for f, _, _ in rows), tuple(c for _, _, c in rows))

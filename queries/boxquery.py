@@ -1,0 +1,232 @@
+"""The paper's box-based queries (Experiment 2), answered from a parse and the rule base.
+
+- multi-view ``q = (k_o, t_o, b_o, k_h, t_h, b_h, t_q)``: where does the person seen in view
+  ``k_h`` at box ``b_h`` at ``t_h`` think the object seen in view ``k_o`` at box ``b_o`` at
+  ``t_o`` is at ``t_q``? Three steps (paper, Section V-D): (1) locate the object and the person
+  in the joint parse graph; (2) read the person's belief from the rule base
+  (``believes(A, at(O, P)) @ step(t_q)``); (3) answer with the box, in a view, of the object
+  with the same attributes nearest the believed place at ``t_q``;
+- single-view ``q = (t_o, b_o, b_h, t_q)``: the same in one view, the person's box at ``t_q``;
+- helping ``q = (b_h, t_q)``: the object the person reaches for at ``t_q`` (right wrist pushed
+  along the forearm, nearest object), a ``reach`` event added at that step, and the rule
+  base's ``should_give(A, O)``; the answer is that object's box.
+
+Boxes are ``(x, y, w, h)`` pixels; frames 0-based. Pixel positions of joint entities come from
+projecting their world positions through the view's calibration.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from kb.model import Event, Term
+from queries.engine import KB
+from queries.exp2_parse import Parse
+
+log = logging.getLogger(__name__)
+
+__all__ = ["BoxAnswer", "BoxQA"]
+
+WRIST, ELBOW = 10, 8  # COCO-17 right wrist and elbow
+CUP_HEIGHT = 0.12  # metres, for boxes drawn from a projected position
+GATE_PX = 40.0  # locating a query box: farthest projected entity accepted, pixels
+HIP_Z = 0.9  # metres, height of the point matched to a person's box centre
+SNAP_PX = 12.0  # snapping an answer to a detected box, pixels
+
+
+@dataclass(frozen=True, slots=True)
+class BoxAnswer:
+    """An answer: box ``box`` in view ``view`` of object ``obj``, believed at ``place``.
+
+    ``box`` is None when the belief was read but nothing can be drawn; ``why`` says what
+    happened at each step (for failure listings).
+    """
+
+    view: int
+    box: tuple[float, float, float, float] | None
+    place: str | None
+    obj: str | None
+    agent: str | None
+    why: str
+
+
+def _bottom(box) -> np.ndarray:  # type: ignore[no-untyped-def]
+    x, y, w, h = box
+    return np.array([x + w / 2.0, y + h], dtype=np.float64)
+
+
+class BoxQA:
+    """Box queries over one scene: its world (cameras, places), a parse, and its KB."""
+
+    def __init__(self, world, parse: Parse, detections=(), timeout: float = 120.0) -> None:  # type: ignore[no-untyped-def]
+        """``detections``: per-view object tables (``frame``, ``box`` columns) used to snap an
+        answer to the detected box nearest its projection; empty: boxes from projection only."""
+        self.world = world
+        self.detections = tuple(detections)
+        self.parse = parse
+        self.kb = KB.from_scenario(parse.extraction.scenario, timeout=timeout)
+        self.rooms = {p.name: p.room for p in world.places}
+        self.regions = {p.name: p for p in world.places}
+
+    # step 1 ------------------------------------------------------------------
+    def _project(self, view: int, pos: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        cam = self.world.cameras[view]
+        uv, depth = cam.project(pos)
+        ok = (depth > 0) & (uv[:, 0] >= 0) & (uv[:, 0] < cam.width) & (uv[:, 1] >= 0) & (uv[:, 1] < cam.height)
+        room = self.world.camera_rooms[view]
+        r = [k for k, rm in enumerate(self.world.rooms) if rm.name == room][0]
+        ok &= self.world.rooms[r].contains(pos[:, :2])
+        return uv, ok
+
+    def locate_object(self, view: int, frame: int, box) -> str | None:  # type: ignore[no-untyped-def]
+        """The joint object whose projection is nearest the box's bottom centre."""
+        ent, pos, _ = self.parse.objects_at(frame)
+        if len(ent) == 0:
+            return None
+        uv, ok = self._project(view, pos)
+        d = np.where(ok, np.linalg.norm(uv - _bottom(box), axis=1), np.inf)
+        i = int(d.argmin())
+        return self.parse.names[ent[i]] if d[i] < GATE_PX else None
+
+    def locate_agent(self, view: int, frame: int, box) -> str | None:  # type: ignore[no-untyped-def]
+        """The joint agent in the view's room whose hip point (``HIP_Z`` above its floor
+        position) projects nearest the box centre (robust to boxes clipped by the image)."""
+        ag, pos = self.parse.agents_at(frame)
+        keep = np.array([bool(self.parse.agent_names[a]) for a in ag], dtype=bool)
+        ag, pos = ag[keep], pos[keep].copy()
+        if len(ag) == 0:
+            return None
+        pos[:, 2] = HIP_Z
+        uv, _ = self._project(view, pos)
+        room = [r for r in self.world.rooms if r.name == self.world.camera_rooms[view]][0]
+        b = np.asarray(box, dtype=np.float64)
+        d = np.where(room.contains(pos[:, :2]), np.linalg.norm(uv - (b[:2] + b[2:] / 2), axis=1), np.inf)
+        i = int(d.argmin())
+        return self.parse.agent_names[ag[i]] if np.isfinite(d[i]) else None
+
+    # step 2 ------------------------------------------------------------------
+    def beliefs(self, asks: list[tuple[str, str, int]]) -> list[str | None]:
+        """Believed place of each (agent, object, frame), from one solve; None if none."""
+        ex = self.parse.extraction
+        texts = [f"believes({a}, at({o}, P)) @ {ex.step_at(t)}" for a, o, t in asks]
+        if not texts:
+            return []
+        out = []
+        for answers in self.kb.ask_many(texts, explain=False):
+            places = sorted(a.bindings["P"] for a in answers)
+            out.append(places[0] if places else None)
+        return out
+
+    # step 3 ------------------------------------------------------------------
+    def answer_box(self, obj: str, place: str, frame: int) -> tuple[int, tuple | None, str | None]:
+        """(view, box, object) of the look-alike of ``obj`` nearest ``place`` at ``frame``."""
+        attrs = self.parse.attrs[obj]
+        ent, pos, holder = self.parse.objects_at(frame)
+        like = np.array([self.parse.attrs[self.parse.names[e]] == attrs for e in ent], dtype=bool)
+        like &= holder == 0
+        if not like.any():
+            return -1, None, None
+        reg = self.regions[place]
+        centre = np.array([(reg.region[0] + reg.region[2]) / 2, (reg.region[1] + reg.region[3]) / 2, reg.z])
+        d = np.where(like, np.linalg.norm(pos - centre, axis=1), np.inf)
+        i = int(d.argmin())
+        return (*self._draw(pos[i], frame), self.parse.names[ent[i]])
+
+    def _draw(self, pos: np.ndarray, frame: int) -> tuple[int, tuple | None]:
+        """The view that sees ``pos`` nearest (its camera in the same room) and a box there:
+        the detected box whose bottom centre is within ``SNAP_PX`` of the projection, else a
+        box drawn from the projection."""
+        best = None
+        for k, cam in enumerate(self.world.cameras):
+            pts = np.array([pos, pos + [0, 0, CUP_HEIGHT]])
+            uv, ok = self._project(k, pts)
+            if not ok[0]:
+                continue
+            depth = float(np.linalg.norm(pos + cam.R.T @ cam.t))
+            h = max(float(uv[0, 1] - uv[1, 1]), 4.0)
+            box = (float(uv[0, 0] - 0.4 * h), float(uv[0, 1] - h), 0.8 * h, h)
+            snapped = self._snap(k, frame, uv[0])
+            if best is None or depth < best[0]:
+                best = (depth, k, snapped or box)
+        return (-1, None) if best is None else (best[1], best[2])
+
+    def _snap(self, view: int, frame: int, uv: np.ndarray) -> tuple | None:
+        if view >= len(self.detections):
+            return None
+        table = self.detections[view]
+        a, b = np.searchsorted(table.frame, [frame, frame + 1])
+        if a == b:
+            return None
+        boxes = table.box[a:b].astype(np.float64)
+        d = np.linalg.norm(boxes[:, :2] + boxes[:, 2:] * [0.5, 1.0] - uv, axis=1)
+        i = int(d.argmin())
+        return tuple(float(v) for v in boxes[i]) if d[i] < SNAP_PX else None
+
+    # the three query forms ---------------------------------------------------
+    def multi_view(self, queries: list[tuple]) -> list[BoxAnswer]:
+        """Answer ``(k_o, t_o, b_o, k_h, t_h, b_h, t_q)`` queries (one solve for all)."""
+        located = [(self.locate_object(k_o, t_o, b_o), self.locate_agent(k_h, t_h, b_h), t_q)
+                   for k_o, t_o, b_o, k_h, t_h, b_h, t_q in queries]  # fmt: skip
+        asks = [(a, o, t) for o, a, t in located if o and a]
+        read = iter(self.beliefs(asks))
+        out = []
+        for o, a, t_q in located:
+            if not (o and a):
+                out.append(BoxAnswer(-1, None, None, o, a, f"step 1: object {o}, agent {a}"))
+                continue
+            place = next(read)
+            if place is None:
+                out.append(BoxAnswer(-1, None, None, o, a, f"step 2: {a} has no belief about {o}"))
+                continue
+            view, box, got = self.answer_box(o, place, t_q)
+            out.append(BoxAnswer(view, box, place, got, a, f"{a} believes {o} at {place}; answer {got}"))
+        return out
+
+    def single_view(self, queries: list[tuple], view: int = 0) -> list[BoxAnswer]:
+        """Answer ``(t_o, b_o, b_h, t_q)`` queries in one view (person's box at ``t_q``)."""
+        return self.multi_view([(view, t_o, b_o, view, t_q, b_h, t_q) for t_o, b_o, b_h, t_q in queries])
+
+    def reach_target(self, view: int, frame: int, box, poses) -> str | None:  # type: ignore[no-untyped-def]
+        """The object nearest the person's right hand pushed along the forearm (pixels)."""
+        sel = np.flatnonzero(poses.frame == frame)
+        if len(sel) == 0:
+            return None
+        b = np.asarray(box, dtype=np.float64)
+        centre = b[:2] + b[2:] / 2
+        boxes = poses.box[sel].astype(np.float64)
+        i = sel[int(np.linalg.norm(boxes[:, :2] + boxes[:, 2:] / 2 - centre, axis=1).argmin())]
+        kp = poses.keypoints[i].astype(np.float64)
+        hand = kp[WRIST, :2] + 0.5 * (kp[WRIST, :2] - kp[ELBOW, :2])
+        ent, pos, holder = self.parse.objects_at(frame)
+        if len(ent) == 0:
+            return None
+        uv, ok = self._project(view, pos)
+        d = np.where(ok & (holder == 0), np.linalg.norm(uv - hand, axis=1), np.inf)
+        j = int(d.argmin())
+        return self.parse.names[ent[j]] if np.isfinite(d[j]) else None
+
+    def helping(self, b_h, t_q: int, poses, view: int = 0) -> BoxAnswer:  # type: ignore[no-untyped-def]
+        """Which object to give the person at ``b_h`` at ``t_q``: ``should_give`` after a reach."""
+        agent = self.locate_agent(view, t_q, b_h)
+        target = self.reach_target(view, t_q, b_h, poses)
+        if not (agent and target):
+            return BoxAnswer(-1, None, None, target, agent, f"step 1: agent {agent}, target {target}")
+        ex = self.parse.extraction
+        step = ex.step_at(t_q)
+        events = [e if e.time < step else replace(e, time=e.time + 1) for e in ex.scenario.events]
+        events.append(Event(step, Term("reach", (agent, target)), f"frame {t_q}"))
+        scen = replace(ex.scenario, events=tuple(sorted(events, key=lambda e: e.time)))
+        answers = KB.from_scenario(scen, timeout=self.kb.timeout).ask(f"should_give({agent}, O) @ {step + 1}",
+                                                                       explain=False)
+        if not answers:
+            return BoxAnswer(-1, None, None, target, agent, f"{agent} reaches {target}; no should_give")
+        give = sorted(a.bindings["O"] for a in answers)[0]
+        ent, pos, _ = self.parse.objects_at(t_q)
+        names = [self.parse.names[e] for e in ent]
+        if give not in names:
+            return BoxAnswer(-1, None, None, give, agent, f"give {give}: not live at {t_q}")
+        view_a, box = self._draw(pos[names.index(give)], t_q)
+        return BoxAnswer(view_a, box, None, give, agent, f"{agent} reaches {target}; give {give}")

@@ -1,0 +1,190 @@
+"""Parses of a simulated scene for Experiment 2: from the detections (fusion) or from truth.
+
+A :class:`Parse` is what the box queries read: per-frame joint tracks (objects with
+position and holder, agents with floor position), the objects' voted appearance, and the
+:class:`kb.events.Extraction` of the scene. :func:`parse_from_fusion` is the system
+(detections -> :class:`kb.fusion.JointFusion` -> held-by runs -> events);
+:func:`parse_from_truth` builds the same structure from ground-truth tracks, an *upper
+bound* used only when labelled as such. The ``truth`` columns of the detection tables are
+never read by :func:`parse_from_fusion`.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from kb.events import Extraction, ParsedScene, extract_events, vote_attributes
+from kb.fusion import FusionConfig, JointFusion, Place, state_runs
+from kb.fusion.states import StateRun
+from kb.graph import intervals
+from kb.model import PlaceSpec
+from perception.sim.tables import LABELS
+from perception.sim.world import COLOURS, MATERIALS
+
+log = logging.getLogger(__name__)
+
+__all__ = ["Parse", "parse_from_fusion", "parse_from_truth", "places_of"]
+
+PELVIS = 18
+#: Appearance vocabulary of the voted attributes: detector label as ``kind``.
+CLASSES = {"colour": COLOURS, "material": MATERIALS, "kind": LABELS}
+
+
+@dataclass(frozen=True, slots=True)
+class Parse:
+    """Joint tracks of a scene plus its extracted events.
+
+    ``frame, entity, position (R, 3) m, holder`` are object rows (holder 0 free, j+1 held by
+    agent j); ``agent_frame, agent, agent_position (Q, 3) m`` agent rows; ``names[e]`` is
+    entity e's object name (``""`` for entities left out); ``agent_names[j]`` likewise.
+    """
+
+    frame: np.ndarray
+    entity: np.ndarray
+    position: np.ndarray
+    holder: np.ndarray
+    agent_frame: np.ndarray
+    agent: np.ndarray
+    agent_position: np.ndarray
+    names: tuple[str, ...]
+    agent_names: tuple[str, ...]
+    attrs: dict[str, dict[str, str]]
+    extraction: Extraction
+    source: str
+
+    def objects_at(self, frame: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(entity (M,), position (M, 3), holder (M,)) of named objects live at ``frame``."""
+        sel = self.frame == frame
+        ent = self.entity[sel]
+        keep = np.array([bool(self.names[e]) for e in ent], dtype=bool)
+        return ent[keep], self.position[sel][keep], self.holder[sel][keep]
+
+    def agents_at(self, frame: int) -> tuple[np.ndarray, np.ndarray]:
+        sel = self.agent_frame == frame
+        return self.agent[sel], self.agent_position[sel]
+
+
+def places_of(world) -> tuple[list[Place], dict[str, PlaceSpec]]:  # type: ignore[no-untyped-def]
+    """Resting regions and rule-base places (open = contents seen; pos in decimetres)."""
+    regions = [Place(p.name, *p.region, p.z) for p in world.places]
+    specs = {
+        p.name: PlaceSpec(room=p.room, open=bool(p.visible_inside),
+                          pos=(round(5 * (p.region[0] + p.region[2])), round(5 * (p.region[1] + p.region[3]))))
+        for p in world.places
+    }  # fmt: skip
+    return regions, specs
+
+
+def _rooms_of(world, xy: np.ndarray) -> np.ndarray:  # type: ignore[no-untyped-def]
+    out = np.full(len(xy), -1, dtype=np.int64)
+    for r, room in enumerate(world.rooms):
+        out[room.contains(xy)] = r
+    return out
+
+
+def parse_from_truth(scene) -> Parse:  # type: ignore[no-untyped-def]
+    """Ground-truth tracks as a parse (upper bound: perfect perception)."""
+    tl, w = scene.timeline, scene.world
+    T, O = tl.held_by.shape
+    names = tuple(o.name for o in w.objects)
+    agents = tuple(a.name for a in w.agents)
+    attrs = {o.name: {"kind": o.kind, "colour": o.attr("colour"), "material": o.attr("material")}
+             for o in w.objects}  # fmt: skip
+    runs: list[StateRun] = []
+    for o in range(O):
+        samples = [(t, f"held:{agents[h]}" if h >= 0 else f"at:{w.places[p].name}")
+                   for t, (h, p) in enumerate(zip(tl.held_by[:, o].tolist(), tl.place_of[:, o].tolist()))]
+        for value, a, b in intervals(samples, T - 1):
+            rel, _, val = value.partition(":")
+            runs.append(StateRun(o, rel, val, a, b))
+    _, specs = places_of(w)
+    parsed = ParsedScene(scene.name, attrs, tuple(runs), agents, tl.agent_room.astype(np.int64),
+                         tuple(r.name for r in w.rooms), specs)
+    frame = np.repeat(np.arange(T), O)
+    pelvis = tl.body[:, :, PELVIS].reshape(-1, 3).astype(np.float64)
+    return Parse(
+        frame=frame, entity=np.tile(np.arange(O), T), position=tl.obj_pos.reshape(-1, 3).astype(np.float64),
+        holder=(tl.held_by.reshape(-1) + 1).astype(np.int64),
+        agent_frame=np.repeat(np.arange(T), len(agents)), agent=np.tile(np.arange(len(agents)), T),
+        agent_position=pelvis * np.array([1.0, 1.0, 0.0]), names=names, agent_names=agents,
+        attrs=attrs, extraction=extract_events(parsed), source="truth",
+    )  # fmt: skip
+
+
+def _vote(scene, assigned: np.ndarray, n_ent: int) -> dict[int, dict[str, str]]:  # type: ignore[no-untyped-def]
+    """Voted appearance per entity from the detections assigned to it."""
+    probs: dict[int, dict[str, list[np.ndarray]]] = {}
+    for v, table in enumerate(scene.objects):
+        rows = assigned[(assigned[:, 0] == v) & (assigned[:, 2] == 0)]
+        if len(rows) == 0:
+            continue
+        start = np.searchsorted(table.frame, rows[:, 1])
+        idx = start + rows[:, 3]
+        label = np.eye(len(LABELS))[table.label[idx]]
+        for key, arr in (("colour", table.colour[idx]), ("material", table.material[idx]), ("kind", label)):
+            for e in np.unique(rows[:, 4]).tolist():
+                probs.setdefault(e, {}).setdefault(key, []).append(arr[rows[:, 4] == e])
+    return {e: vote_attributes({k: np.concatenate(p) for k, p in d.items()}, CLASSES)
+            for e, d in probs.items() if e < n_ent}  # fmt: skip
+
+
+def _agent_rooms(scene, res, n_ag: int, gap: int = 45) -> np.ndarray:  # type: ignore[no-untyped-def]
+    """(T, A) room of each joint agent on frames it is detected in some view; unseen gaps of
+    up to ``gap`` frames keep the previous room, longer ones count as out of every room
+    (the cameras cover the rooms, not the corridor)."""
+    T = scene.n_frames
+    seen = np.zeros((T, n_ag), dtype=bool)
+    rows = res.assigned[res.assigned[:, 2] == 1]
+    seen[rows[:, 1], rows[:, 4]] = True
+    room = np.full((T, n_ag), -1, dtype=np.int64)
+    room[res.agent_frame, res.agent] = _rooms_of(scene.world, res.agent_position[:, :2])
+    room[~seen] = -1
+    for j in range(n_ag):
+        last, since = -1, gap + 1
+        for t in range(T):
+            if seen[t, j]:
+                last, since = room[t, j], 0
+            else:
+                since += 1
+                if since <= gap:
+                    room[t, j] = last
+    return room
+
+
+def parse_from_fusion(scene, config: FusionConfig | None = None) -> Parse:  # type: ignore[no-untyped-def]
+    """The system: fuse the scene's detections, extract held-by runs and events."""
+    from queries.fusion_sim import scene_batches, surfaces_of
+
+    cfg = replace(config or FusionConfig(), surfaces=surfaces_of(scene.world))
+    fusion = JointFusion(scene.world.cameras, cfg, 2)
+    for t, (objects, agents) in enumerate(scene_batches(scene)):
+        fusion.step_batch(t, objects, agents)
+    res = fusion.result()
+    n_ent = int(res.entity.max()) + 1 if len(res.entity) else 0
+    votes = _vote(scene, res.assigned, n_ent)
+    names = tuple(f"o{e}" if e in votes else "" for e in range(n_ent))
+    n_ag = int(res.agent.max()) + 1 if len(res.agent) else 0
+    confirmed_a = set(res.assigned[res.assigned[:, 2] == 1, 4].tolist())
+    agent_names = tuple(f"agent{j}" if j in confirmed_a else "" for j in range(n_ag))
+    regions, specs = places_of(scene.world)
+    keep = np.array([bool(names[e]) for e in res.entity], dtype=bool)
+    runs = [r for r in state_runs(res, regions, scene.n_frames - 1) if names[r.entity]]
+    runs = [r for r in runs if r.relation == "at" or agent_names[int(r.value[5:])]]
+    obj_names = tuple(n for n in names if n)
+    index = {n: i for i, n in enumerate(obj_names)}
+    runs = [replace(r, entity=index[names[r.entity]]) for r in runs]
+    room = _agent_rooms(scene, res, n_ag)
+    ag_keep = [j for j in range(n_ag) if agent_names[j]]
+    parsed = ParsedScene(scene.name, {f"o{e}": votes[e] for e in range(n_ent) if names[e]}, tuple(runs),
+                         tuple(agent_names[j] for j in ag_keep), room[:, ag_keep],
+                         tuple(r.name for r in scene.world.rooms), specs)  # fmt: skip
+    log.info("%s: fusion %d objects, %d agents", scene.name, len(obj_names), len(ag_keep))
+    return Parse(
+        frame=res.frame[keep], entity=res.entity[keep], position=res.position[keep], holder=res.holder[keep],
+        agent_frame=res.agent_frame, agent=res.agent, agent_position=res.agent_position,
+        names=names, agent_names=agent_names, attrs={n: votes[int(n[1:])] for n in obj_names},
+        extraction=extract_events(parsed), source="fusion",
+    )  # fmt: skip

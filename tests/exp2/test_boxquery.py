@@ -1,0 +1,69 @@
+"""Box queries and the Experiment 2 harness on a short paper scene (ground-truth tracks and
+the detections pipeline), plus the CLI."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from perception.sim import build_scene
+from queries.boxquery import BoxQA
+from queries.exp2 import gt_should_give, iou, run_exp2
+from queries.exp2_parse import parse_from_truth
+
+
+@pytest.fixture(scope="module")
+def sally():
+    return build_scene("fig1_sally_anne", seed=0, views=1)
+
+
+def test_box_query_with_truth_tracks_reads_the_true_belief(sally) -> None:
+    import numpy as np
+
+    from queries.exp2 import _belief_candidates, _stratified
+
+    rng = np.random.default_rng(0)
+    picks = _stratified(_belief_candidates(sally, rng, [0], 3000, True), 6)
+    assert picks
+    vt = sally.truths[0]
+    qa = BoxQA(sally.world, parse_from_truth(sally), sally.objects)
+    queries = [(t_o, tuple(vt.obj_box[t_o, o]), tuple(vt.agent_box[t_q, a]), t_q)
+               for o, a, _, t_o, _, _, t_q, *_ in picks]
+    answers = qa.single_view(queries)
+    for (o, a, *_, place, _false), ans in zip(picks, answers, strict=True):
+        assert ans.agent == sally.world.agents[a].name
+        assert ans.place == place, ans.why
+
+
+def test_gt_should_give_follows_the_semantics_for_the_milk_scene() -> None:
+    scene = build_scene("fig5_milk_unseen", seed=3, views=1)
+    w = scene.world
+    reach = [e for e in scene.events if e.name == "reach" and e.args == ("h02", "b01")]
+    assert reach
+    give = gt_should_give(scene, w.agent_index("h02"), w.object_index("b01"), reach[-1].frame + 20)
+    # h02 did not see b01 emptied: she wants a full milk box, not b01
+    assert give is not None and w.objects[give].name != "b01"
+
+
+def test_harness_on_a_short_scene_counts_every_query(sally) -> None:
+    summary, rows = run_exp2([], [sally], seed=0, truth=True, n_multi=0, n_single=10)
+    single = summary["single_view"]
+    assert single["queries"] == len(rows) == 10
+    kinds = {r.kind for r in rows}
+    assert kinds <= {"true_belief", "false_belief", "helping"}
+    assert 0.0 <= single["overall"] <= 1.0 and 0.0 <= single["random"] <= 1.0
+    assert single["overall"] == sum(r.correct for r in rows) / 10
+
+
+def test_iou_identity_and_disjoint() -> None:
+    assert iou((0, 0, 5, 5), (0, 0, 5, 5)) == 1.0
+    assert iou((0, 0, 5, 5), (10, 10, 5, 5)) == 0.0
+
+
+def test_cli_ask_box_rejects_a_bad_box(capsys) -> None:
+    from queries.cli import main
+
+    code = main(["ask-box", "fig1_sally_anne", "--object", "0:10:1,2,3",
+                 "--person", "0:10:1,2,3,4", "--at", "5"])
+    assert code == 2 and "expected x,y,w,h" in capsys.readouterr().err

@@ -1,0 +1,63 @@
+"""Event extraction (kb.events) on hand-made runs and on a short simulated scene's truth."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from kb.events import ParsedScene, extract_events, room_runs
+from kb.fusion.states import StateRun
+from kb.model import PlaceSpec
+from queries.engine import KB
+
+
+def _parsed() -> ParsedScene:
+    T = 200
+    room = np.zeros((T, 2), dtype=np.int64)
+    room[60:140, 0] = -1  # sally leaves, comes back at 140
+    runs = (
+        StateRun(0, "held", "sally", 0, 30),
+        StateRun(0, "at", "box", 30, 80),
+        StateRun(0, "held", "anne", 80, 84),  # flicker: too short, still a take/put by its neighbours
+        StateRun(0, "held", "anne", 84, 110),
+        StateRun(0, "at", "basket", 110, 201),
+    )
+    places = {"basket": PlaceSpec("room1", True), "box": PlaceSpec("room1", False)}
+    return ParsedScene("t", {"o0": {"kind": "ball"}}, runs, ("sally", "anne"), room, ("room1",), places)
+
+
+def test_extraction_gives_sally_anne_events_in_frame_order() -> None:
+    ex = extract_events(_parsed())
+    assert [str(e.term) for e in ex.scenario.events] == [
+        "put(sally,o0,box)", "exit(sally,room1)", "take(anne,o0)", "put(anne,o0,basket)", "enter(sally,room1)"]
+    assert ex.frames == (30, 60, 80, 110, 140)
+    assert [e.time for e in ex.scenario.events] == [0, 1, 2, 3, 4]
+    assert all(0.0 < c <= 1.0 for c in ex.confidence)
+    assert ex.step_at(79) == 2 and ex.step_at(80) == 3 and ex.step_at(199) == 5
+
+
+def test_extracted_scenario_answers_false_belief() -> None:
+    ex = extract_events(_parsed())
+    kb = KB.from_scenario(ex.scenario)
+    assert [a.bindings for a in kb.ask("believes(sally, at(o0, P))", explain=False)] == [{"P": "box"}]
+    assert [a.bindings for a in kb.ask("believes(anne, at(o0, P))", explain=False)] == [{"P": "basket"}]
+
+
+def test_room_runs_absorbs_short_flicker() -> None:
+    seq = np.array([0] * 30 + [1] * 4 + [0] * 30 + [-1] * 40)
+    assert room_runs(seq, 10) == [(0, 0, 64), (-1, 64, 104)]
+
+
+@pytest.mark.parametrize("name", ["fig1_sally_anne"])
+def test_truth_parse_of_paper_scene_matches_its_events(name: str) -> None:
+    from perception.sim import build_scene
+    from queries.exp2_parse import parse_from_truth
+
+    scene = build_scene(name, seed=0, views=1)
+    ex = parse_from_truth(scene).extraction
+    got = [(f, str(e.term)) for f, e in zip(ex.frames, ex.scenario.events, strict=True)]
+    # move(h01,m00,basket1) is compound in the simulator: a take at the grasp, a put at release
+    assert got == [(51, "put(h00,m00,box1)"), (267, "exit(h00,room1)"), (446, "take(h01,m00)"),
+                   (576, "put(h01,m00,basket1)"), (719, "enter(h00,room1)")]
+    kb = KB.from_scenario(ex.scenario)
+    assert [a.bindings for a in kb.ask("believes(h00, at(m00, P))", explain=False)] == [{"P": "box1"}]
