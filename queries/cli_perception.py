@@ -72,9 +72,10 @@ def detect(views: tuple[Path, ...], detector_yaml: Path | None, pose_yaml: Path 
            output_file: Path, hide_progress: bool) -> None:
     """Detect cups and people in VIEWS (video files or image folders, one per view).
 
-    The built-in OpenCV detector runs unless --detector gives a user ONNX model
-    (then --pose, --reid and --attributes may add models). Writes one JSON line
-    per detection or pose; prints the sync report and the count.
+    The built-in OpenCV detector runs unless --detector gives a user ONNX model;
+    --pose, --reid and --attributes add user models on top of either (top-down
+    pose over the person boxes, embeddings and attributes of every box). Writes
+    one JSON line per detection or pose; prints the sync report and the count.
 
     \b
     $ beliefkb perception detect cam0.avi cam1.avi --detector det.yaml -o dets.jsonl
@@ -85,19 +86,25 @@ def detect(views: tuple[Path, ...], detector_yaml: Path | None, pose_yaml: Path 
     from perception.readers import open_view, synchronise
 
     sources = [open_view(path, view, fps) for view, path in enumerate(views)]
-    run = _builtin_runner(sources, plates) if detector_yaml is None else _onnx_runner(
-        detector_yaml, pose_yaml, reid_yaml, attr_yaml)
+    yamls = (pose_yaml, reid_yaml, attr_yaml)
+    run = _builtin_runner(sources, plates, *yamls) if detector_yaml is None else _onnx_runner(detector_yaml, *yamls)
     report, steps = synchronise(sources, by=sync, policy="strict" if strict else "truncate")
     click.echo(report.describe())
     count = write_jsonl(output_file, run(_progress(steps, report.steps, hide_progress, "detect")))
     click.echo(f"{count} records written to {output_file}")
 
 
-def _builtin_runner(sources, plates):  # type: ignore[no-untyped-def]
+def _builtin_runner(sources, plates, pose_yaml, reid_yaml, attr_yaml):  # type: ignore[no-untyped-def]
     from perception.detect.run import detectors_for_views, run_builtin
+    from perception.onnx import load_backend
+    from perception.onnx.pipeline import refine
 
     detectors = detectors_for_views(sources, plates=plates)
-    return lambda steps: run_builtin(steps, detectors)
+    optional = zip((pose_yaml, reid_yaml, attr_yaml), ("pose", "reid", "attributes"), strict=True)
+    models = [load_backend(y, task=t) if y else None for y, t in optional]
+    if not any(models):
+        return lambda steps: run_builtin(steps, detectors)
+    return lambda steps: run_builtin(steps, detectors, lambda f, d, p: refine(f, d, p, *models))
 
 
 def _onnx_runner(detector_yaml: Path, pose_yaml: Path | None, reid_yaml: Path | None,

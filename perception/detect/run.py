@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import logging
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from pathlib import Path
 
 import cv2
@@ -48,10 +48,15 @@ def detectors_for_views(sources: Sequence[FrameSource], samples: int = 25, param
     return out
 
 
-def run_builtin(steps: Iterable[list[Frame]], detectors: dict[int, BuiltinDetector]) -> Iterator[Detection | Pose]:
-    """Detections then poses of each frame of each step."""
+def run_builtin(steps: Iterable[list[Frame]], detectors: dict[int, BuiltinDetector],
+                refine: Callable[[Frame, tuple[Detection, ...], tuple[Pose, ...]], list[Detection | Pose]] | None = None,
+                ) -> Iterator[Detection | Pose]:
+    """Detections then poses of each frame of each step; ``refine`` may rework them (user models)."""
     for frames in steps:
         for frame in frames:
             result = detectors[frame.view].detect(frame.image, frame.view, frame.index)
-            yield from result.detections
-            yield from result.poses
+            if refine is not None:
+                yield from refine(frame, result.detections, result.poses)
+            else:
+                yield from result.detections
+                yield from result.poses

@@ -12,7 +12,7 @@ import json
 import logging
 import os
 import tempfile
-from collections.abc import Iterable, Iterator
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -29,7 +29,7 @@ from perception.records import Detection, Pose
 
 log = logging.getLogger(__name__)
 
-__all__ = ["Models", "process_frame", "record_to_json", "run_models", "write_jsonl"]
+__all__ = ["Models", "process_frame", "record_to_json", "refine", "run_models", "write_jsonl"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -54,6 +54,24 @@ def process_frame(frame: Frame, models: Models) -> list[Detection | Pose]:
         records += models.pose.estimate(frame.image, [d.box for d in people], frame.view, frame.index,
                                         [d.score for d in people])
     return records
+
+
+def refine(frame: Frame, detections: Sequence[Detection], poses: Sequence[Pose], pose: PoseEstimator | None = None,
+           reid: ReidEmbedder | None = None, attributes: AttributeClassifier | None = None,
+           person_label: str = "person") -> list[Detection | Pose]:
+    """Another detector's records with user models applied on top (for the built-in detector).
+
+    ``reid`` / ``attributes`` replace features / add attributes of every detection;
+    ``pose`` replaces the poses by top-down estimates over the person boxes.
+    """
+    out = list(detections)
+    if reid or attributes:
+        out = with_appearance(out, frame.image, reid, attributes)
+    if pose is not None:
+        people = [d for d in out if d.label == person_label]
+        poses = pose.estimate(frame.image, [d.box for d in people], frame.view, frame.index,
+                              [d.score for d in people])
+    return [*out, *poses]
 
 
 def run_models(steps: Iterable[list[Frame]], models: Models) -> Iterator[Detection | Pose]:

@@ -120,3 +120,27 @@ def test_detect_builtin_with_plate(script_runner, tmp_path):
     bad = script_runner.run([*args, "--plate", str(tmp_path / "plate.png"), "--plate", str(tmp_path / "x.png")])
     assert bad.returncode == 2
     assert "--plate: 2 images for 1 views; expected one empty-room image per view" in bad.stderr
+
+
+def test_builtin_detector_with_user_pose_model(script_runner, tmp_path):
+    from synthetic import background, draw_person
+
+    _setup(tmp_path)        # writes pose.yaml + pose.onnx (a 64 x 48 heatmap graph)
+    folder = tmp_path / "cam"
+    folder.mkdir()
+    image = background()
+    draw_person(image, 120, 150, 220)
+    cv2.imwrite(str(folder / "0.png"), image)
+    cv2.imwrite(str(tmp_path / "plate.png"), background())
+    out = tmp_path / "dets.jsonl"
+    result = script_runner.run(["beliefkb", "perception", "detect", str(folder), "--plate", str(tmp_path / "plate.png"),
+                                "--pose", str(tmp_path / "pose.yaml"), "-o", str(out), "--hide-progress"])
+    assert result.returncode == 0, result.stderr
+    rows = [json.loads(line) for line in out.read_text().splitlines()]
+    [person] = [r for r in rows if r.get("label") == "person"]
+    [pose] = [r for r in rows if r["kind"] == "pose"]
+    assert pose["box"] == person["box"]
+    from perception.onnx import load_backend
+
+    expected = load_backend(tmp_path / "pose.yaml").estimate(image, [tuple(person["box"])])[0].keypoints
+    np.testing.assert_allclose(pose["keypoints"], expected, atol=2e-3)   # the user model's keypoints, not the silhouette's
