@@ -40,9 +40,9 @@ def bench() -> None:
 
 def _attach() -> None:
     """Attach the command modules of each area to :data:`cli` (idempotent)."""
-    from queries import cli_core, cli_exp2, cli_fusion, cli_perception, cli_sim, cli_stories
+    from queries import cli_core, cli_demo, cli_exp2, cli_fusion, cli_perception, cli_sim, cli_stories
 
-    for module in (cli_core, cli_stories, cli_sim, cli_fusion, cli_perception, cli_exp2):
+    for module in (cli_core, cli_stories, cli_sim, cli_fusion, cli_perception, cli_exp2, cli_demo):
         for command in module.COMMANDS:
             cli.add_command(command)
         for command in module.BENCH_COMMANDS:

@@ -188,5 +188,5 @@ def bench_reasoning(events: int, objects: int, agents: int, n_queries: int, seed
     click.echo(result)
 
 
-COMMANDS += [query, explain, suite, graph, demo]
+COMMANDS += [query, explain, suite, graph]  # demo: queries.cli_demo (video; --text runs this one)
 BENCH_COMMANDS += [bench_reasoning]

@@ -24,7 +24,7 @@ def test_explain_names_the_observation_and_what_was_missed(script_runner):
 
 
 def test_demo_runs_the_builtin_scenario(script_runner):
-    result = script_runner.run(["beliefkb", "demo"])
+    result = script_runner.run(["beliefkb", "demo", "--text"])
     assert result.returncode == 0
     assert "believes(anne, believes(sally, at(marble, P)))" in result.stdout
     assert result.stdout.count("because:") == 4
