@@ -21,7 +21,7 @@ from perception.sim.skeleton import CAPSULES, HEAD
 
 log = logging.getLogger(__name__)
 
-__all__ = ["FURNITURE_BASE", "label_frame"]
+__all__ = ["FURNITURE_BASE", "label_frame", "visible_boxes"]
 
 FURNITURE_BASE = 1000
 
@@ -82,3 +82,23 @@ def label_frame(r: ViewRenderer, f: int) -> np.ndarray:
 
 
 
+
+
+def visible_boxes(labels: np.ndarray, min_pixels: int = 1) -> dict[int, tuple[float, float, float, float]]:
+    """Boxes ``(x, y, w, h)`` of the *visible* pixels of each person and object label.
+
+    ``gt.txt`` boxes are amodal (the whole body or cup, as in MOTChallenge); these are what
+    a pixel detector can see, e.g. a person's box without the legs a table hides.
+
+    >>> lab = np.zeros((4, 6), np.uint16); lab[1:3, 2:5] = 101
+    >>> visible_boxes(lab)
+    {101: (2.0, 1.0, 3.0, 2.0)}
+    """
+    out: dict[int, tuple[float, float, float, float]] = {}
+    for lab in np.unique(labels):
+        if lab == 0 or lab >= FURNITURE_BASE:
+            continue
+        ys, xs = np.nonzero(labels == lab)
+        if len(ys) >= min_pixels:
+            out[int(lab)] = (float(xs.min()), float(ys.min()), float(xs.max() - xs.min() + 1), float(ys.max() - ys.min() + 1))
+    return out
