@@ -70,7 +70,6 @@ class Judged:
     witnesses: frozenset[str]
     effects: tuple[tuple[Key, Term | None], ...] = ()  # None value: the key is cleared
     listeners: frozenset[str] = frozenset()
-    present: frozenset[str] = frozenset()  # agents in the event's room at its step
 
 
 @dataclass(frozen=True, slots=True)
@@ -203,7 +202,7 @@ def _judge_step(w: _World, s: State, events: list[Event]) -> tuple[list[Judged],
             clear = ((("room", str(t.args[0])), None),)
             judged.insert(0, Judged(ex, ev.time, None, _witnesses(w, s, ex, ev.time), clear))
         effects = _effects(s, t) if why is None else ()
-        judged.append(Judged(t, ev.time, why, wit, effects, listeners, _copresent(w, s, t)))
+        judged.append(Judged(t, ev.time, why, wit, effects, listeners))
     nxt = dict(s)
     for j in judged:
         for key, value in j.effects:

@@ -188,9 +188,8 @@ def random_perception(sc: Scenario, seed: int) -> Perception:
 
     if rng.random() < 0.15:
         saw = frozenset((a, j.term, j.time) for j in judged for a in sc.agents if rng.random() < 0.5)
-        return Perception(saw=saw, blind=some(1) - saw, given=True)
-    saw = some(rng.randint(0, 2))  # a fact both seen and blind is left out (P1)
-    return Perception(saw=saw, blind=some(rng.randint(1, 2)) - saw)
+        return Perception(saw=saw, blind=some(1), given=True)
+    return Perception(saw=some(rng.randint(0, 2)), blind=some(rng.randint(1, 2)))
 
 
 def hook_facts(distrust: Distrust, perception: Perception) -> list[str]:
@@ -273,26 +272,11 @@ def report(sc: Scenario, bad: list[Mismatch], facts: Iterable[str] = (), limit: 
     return "\n".join(lines)
 
 
-def _hook_on_implied_exit(sc: Scenario, perception: Perception) -> bool:
-    """P2 in notes/differential.md: a hook on an implied exit (or perception_given with one)."""
-    judged = track(sc).step
-    implied = {(j.term, t) for t in range(sc.horizon) for j in judged(t)
-               if j.term.name == "exit" and j.effects and j.effects[0][1] is None}
-    hooked = {(e, t) for _, e, t in perception.saw | perception.blind}
-    return bool(implied & hooked) or (perception.given and bool(implied))
-
-
-def _hook_on_reveal(sc: Scenario, perception: Perception) -> bool:
-    """P3 in notes/differential.md: saw/blind of a reveal (presence vs witnessing)."""
-    facts = [e for _, e, _ in perception.saw | perception.blind]
-    return any(e.name == "reveal" for e in facts) or (
-        perception.given and any(e.term.name == "reveal" for e in sc.events))
-
-
 #: Known, reported disagreements (notes/differential.md) that the CI property test skips
-#: while they are open, each with a strict-xfail reproduction below (it XPASSes, and so
-#: fails, once the engine or the page changes; then the mask goes). D1 was fixed (274bc80).
-MASKS: dict = {}  # P2, P3 resolved by the lead (engine: implied-exit hooks; page: reveal by witnessing)
+#: while they are open (name -> predicate on (story, perception)), each with a strict-xfail
+#: reproduction. None is open: D1, D6, P2 and P3 were resolved, and their reproductions
+#: below are now plain regression tests.
+MASKS: dict = {}
 N_EXAMPLES = int(os.environ.get("DIFF_EXAMPLES", "500"))
 
 

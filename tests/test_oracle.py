@@ -456,3 +456,21 @@ def test_perception_hooks_blind_and_saw() -> None:
     given = track(s, perception=Perception(saw=frozenset({("anne", move, 2)}), given=True))
     assert loc(given, ("anne",), "marble", 3) == "at(marble,box)"
     assert loc(given, ("sally",), "marble", 3) == "held(marble,sally)"  # her own put unseen
+
+
+def test_blind_wins_over_saw_and_reveals_reach_their_witnesses() -> None:
+    from tests.oracle import Perception
+
+    move = term("move(anne,marble,box)")
+    s = story(**SALLY_ANNE, events=["put(sally,marble,basket)", "reach(sally,marble)",
+                                    "move(anne,marble,box)"])
+    both = Perception(saw=frozenset({("sally", move, 2)}), blind=frozenset({("sally", move, 2)}))
+    assert loc(track(s, perception=both), ("sally",), "marble", 3) == "at(marble,basket)"
+    # a reveal is observed by its witnesses: sally, outside, saw the basket shown empty
+    out = story(**SALLY_ANNE, events=["put(sally,marble,basket)", "exit(sally,room)",
+                                      "move(anne,marble,box)", "reveal(basket)"])
+    shown = Perception(saw=frozenset({("sally", term("reveal(basket)"), 3)}))
+    m = track(out, perception=shown)
+    assert loc(m, ("sally",), "marble", 4) == ""  # retracted: nothing like it in the basket
+    assert loc(m, ("anne", "sally"), "marble", 4) == ""
+    assert loc(track(out), ("sally",), "marble", 4) == "at(marble,basket)"  # default: not seen
