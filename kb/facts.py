@@ -11,7 +11,7 @@ import clingo
 
 from kb.model import Scenario, Term
 
-__all__ = ["chain_term", "scenario_facts", "symbol_to_value", "term_text"]
+__all__ = ["chain_agents", "chain_term", "scenario_facts", "symbol_to_term", "symbol_to_value", "term_text"]
 
 
 def term_text(term: Term | str | int) -> str:
@@ -65,3 +65,23 @@ def symbol_to_value(sym: clingo.Symbol) -> str:
     if sym.type == clingo.SymbolType.String:
         return sym.string
     return str(sym)
+
+
+def chain_agents(sym: clingo.Symbol) -> tuple[str, ...]:
+    """The believers of a chain symbol, outermost first (inverse of :func:`chain_term`)."""
+    out = []
+    while sym.type == clingo.SymbolType.Function and sym.name == "c":
+        out.append(str(sym.arguments[0]))
+        sym = sym.arguments[1]
+    return tuple(out)
+
+
+def symbol_to_term(sym: clingo.Symbol) -> Term | str | int:
+    """A clingo symbol as a :class:`~kb.model.Term` (names and numbers stay plain)."""
+    if sym.type == clingo.SymbolType.Number:
+        return sym.number
+    if sym.type == clingo.SymbolType.String:
+        return sym.string
+    if sym.type == clingo.SymbolType.Function and sym.name and not sym.arguments:
+        return sym.name
+    return Term(sym.name, tuple(symbol_to_term(a) for a in sym.arguments))

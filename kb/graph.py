@@ -16,6 +16,7 @@ from collections.abc import Iterable
 import clingo
 import networkx as nx
 
+from kb.facts import chain_agents
 from kb.model import Scenario
 
 __all__ = ["END", "KIND", "RELATION", "START", "build_graph", "intervals", "relation_at"]
@@ -38,14 +39,6 @@ def intervals(points: Iterable[tuple[int, str]], horizon: int) -> list[tuple[str
             runs[-1] = (runs[-1][0], runs[-1][1], time)
         runs.append((value, time, horizon + 1))
     return runs
-
-
-def _chain(sym: clingo.Symbol) -> list[str]:
-    out = []
-    while sym.type == clingo.SymbolType.Function and sym.name == "c":
-        out.append(str(sym.arguments[0]))
-        sym = sym.arguments[1]
-    return out
 
 
 def build_graph(scenario: Scenario, atoms: Iterable[clingo.Symbol]) -> nx.MultiDiGraph:
@@ -73,7 +66,7 @@ def build_graph(scenario: Scenario, atoms: Iterable[clingo.Symbol]) -> nx.MultiD
         for fluent, start, end in intervals(samples, scenario.horizon):
             _add_fluent_edge(g, fluent, start, end)
     for (chain, _key_text), samples in beliefs.items():
-        agents = _chain(clingo.parse_term(chain))
+        agents = list(chain_agents(clingo.parse_term(chain)))
         for value, start, end in intervals(samples, scenario.horizon):
             if value != "unknown":
                 target = str(clingo.parse_term(value).arguments[0])

@@ -105,8 +105,11 @@ class Scenario:
     appearance_keys: tuple[str, ...] = DEFAULT_APPEARANCE_KEYS
     source: str = ""
     expect_failures: tuple[str, ...] | None = None
+    steps: int | None = None
 
     @property
     def horizon(self) -> int:
-        """The last time point: one past the last event step (0 without events)."""
+        """The last time point: ``steps`` if given, else one past the last event step."""
+        if self.steps is not None:
+            return self.steps
         return max((e.time for e in self.events), default=-1) + 1

@@ -13,6 +13,7 @@ import clingo
 import yaml
 
 from kb.errors import ScenarioError, did_you_mean
+from kb.facts import symbol_to_term
 from kb.model import (
     DEFAULT_APPEARANCE_KEYS,
     EVENT_ARITY,
@@ -92,7 +93,7 @@ def _name(ctx: _Ctx, node: yaml.Node, field: str) -> str:
 
 def parse_term(text: str) -> Term:
     """Parse a ground term such as ``put(sally, marble, basket)`` into a :class:`Term`."""
-    term = _from_symbol(clingo.parse_term(text, logger=_quiet))
+    term = symbol_to_term(clingo.parse_term(text, logger=_quiet))
     if not isinstance(term, Term):
         raise ScenarioError(f"expected a term such as at(marble, basket), found '{text}'")
     return term
@@ -102,20 +103,10 @@ def _quiet(_code: clingo.MessageCode, _msg: str) -> None:
     pass
 
 
-def _from_symbol(sym: clingo.Symbol) -> Term | str | int:
-    if sym.type == clingo.SymbolType.Number:
-        return sym.number
-    if sym.type == clingo.SymbolType.String:
-        return sym.string
-    if sym.type == clingo.SymbolType.Function and sym.name and not sym.arguments:
-        return sym.name
-    return Term(sym.name, tuple(_from_symbol(a) for a in sym.arguments))
-
-
 def _term(ctx: _Ctx, node: yaml.Node, field: str) -> Term:
     text = str(node.value) if isinstance(node, yaml.ScalarNode) else ""
     try:
-        term = _from_symbol(clingo.parse_term(text, logger=_quiet)) if text else None
+        term = symbol_to_term(clingo.parse_term(text, logger=_quiet)) if text else None
     except RuntimeError:
         term = None
     if not isinstance(term, Term):

@@ -10,7 +10,7 @@ from __future__ import annotations
 from kb.errors import QuerySyntaxError
 from queries.language import FLUENTS, QTerm, Query
 
-__all__ = ["EXPLAIN_RULES", "SHOW_ANSWERS", "SHOW_EXPLAIN", "compile_query"]
+__all__ = ["EXPLAIN_RULES", "SHOW_ANSWERS", "SHOW_EXPLAIN", "compile_parts", "compile_query", "query_chains"]
 
 SHOW_ANSWERS = "#show answer/2. #show failed/3."
 SHOW_EXPLAIN = (
@@ -53,6 +53,18 @@ def _chain_guards(agents: tuple[QTerm, ...]) -> list[str]:
 
 def compile_query(index: int, query: Query, time: int) -> str:
     """The ASP text for query ``index`` asked at time point ``time``."""
+    return "\n".join(compile_parts(index, query, time))
+
+
+def query_chains(query: Query) -> str:
+    """Rules that make the rule base track the chains ``query`` names (any time point)."""
+    if not query.chain:
+        return ""
+    return _rule(f"query_raw({_chain_text(query.chain)})", _chain_guards(query.chain))
+
+
+def compile_parts(index: int, query: Query, time: int) -> tuple[str, ...]:
+    """The answer rule of query ``index`` at ``time``, then its demand rules."""
     chain, core = query.chain, query.core
     head_vars = ",".join(query.variables) + ("," if len(query.variables) == 1 else "")
     head = f"answer({index},({head_vars}))"
@@ -80,7 +92,7 @@ def compile_query(index: int, query: Query, time: int) -> str:
         body = [f"failed({','.join(args)})"]
     else:
         body = [f"{core.name}({','.join([_text(a) for a in core.args] + [str(time)])})"]
-    return "\n".join([_rule(head, body), *demand])
+    return (_rule(head, body), *demand)
 
 
 def _rule(head: str, body: list[str]) -> str:

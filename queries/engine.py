@@ -9,18 +9,18 @@
 from __future__ import annotations
 
 import logging
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import networkx as nx
 
 from kb.errors import QuerySyntaxError
-from kb.facts import scenario_facts, symbol_to_value
+from kb.facts import chain_agents, scenario_facts, symbol_to_term, symbol_to_value
 from kb.graph import build_graph
-from kb.model import Scenario
+from kb.model import ObjectSpec, Scenario
 from kb.persist import read_kb_file, write_kb_file
 from kb.scenario import load_scenario, validate
-from queries.compile import EXPLAIN_RULES, SHOW_ANSWERS, SHOW_EXPLAIN, compile_query
+from queries.compile import EXPLAIN_RULES, SHOW_ANSWERS, SHOW_EXPLAIN, compile_parts, query_chains
 from queries.explain import Explanation, explain_answer
 from queries.language import Query, check_query, parse_query
 from rules.loader import RuleFile, core_rules, load_rule_file, parse_rule_text
@@ -49,6 +49,8 @@ class KB:
     failures: list[tuple[str, int, str]] = field(default_factory=list)
     last: SolveResult | None = None
     _graph: nx.MultiDiGraph | None = field(default=None, repr=False)
+    #: Steps solved at once; longer scenarios are solved window by window (bounded memory).
+    window: int = 2000
 
     @classmethod
     def from_scenario(cls, scenario: Scenario | str | Path,
@@ -98,36 +100,72 @@ class KB:
         return self.ask_many([query], explain=explain)[0]
 
     def ask_many(self, queries: list[str] | tuple[str, ...], *, explain: bool = True) -> list[list[Answer]]:
-        """Answer several queries from one solve; answers are sorted by their bindings."""
+        """Answer several queries from one solve per window; answers sorted by their bindings.
+
+        A scenario longer than :attr:`window` steps is solved window by window: each window
+        starts from the real state and every tracked chain's beliefs at the end of the
+        previous one (``carried``), so memory stays bounded however long the scenario.
+        """
         horizon = self.scenario.horizon
         parsed = [self._parse(q, horizon) for q in queries]
         times = [horizon if q.time is None else q.time for q in parsed]
-        program = [scenario_facts(self.scenario), SHOW_ANSWERS]
-        program += [compile_query(i, q, t) for i, (q, t) in enumerate(zip(parsed, times, strict=True))]
-        if explain:
-            program += [EXPLAIN_RULES, SHOW_EXPLAIN]
-        result = solve((*core_rules(), *self.rule_files), "\n".join(program), timeout=self.timeout,
-                       user_files=tuple(f.name for f in self.rule_files))
-        self.last = result
-        rows: dict[int, list[tuple[str, ...]]] = {i: [] for i in range(len(parsed))}
+        chains = "\n".join(filter(None, (query_chains(q) for q in parsed)))
+        spans = [(s, min(s + self.window, horizon)) for s in range(0, max(horizon, 1), self.window)]
+        out: list[list[Answer]] = [[] for _ in parsed]
         self.failures = []
+        carried: Scenario | None = None
+        ground_s = solve_s = 0.0
+        for w, (start, end) in enumerate(spans):
+            last = w == len(spans) - 1
+            mine = [i for i, t in enumerate(times) if start <= t < end or (last and t == end)]
+            part = self._window(start, end, carried)
+            program = [scenario_facts(part), SHOW_ANSWERS, chains, "carried." if carried else ""]
+            program += ["\n".join(compile_parts(i, parsed[i], times[i] - start)) for i in mine]
+            if explain:
+                program += [EXPLAIN_RULES, SHOW_EXPLAIN]
+            if not last:
+                program.append("#show final_holds/1. #show final_bv/3.")
+            result = solve((*core_rules(), *self.rule_files), "\n".join(program), timeout=self.timeout,
+                           user_files=tuple(f.name for f in self.rule_files))
+            ground_s, solve_s = ground_s + result.ground_s, solve_s + result.solve_s
+            self._collect(result, parsed, times, mine, start, explain, out)
+            carried = None if last else self._carry(part, result, start, end)
+        self.last = SolveResult(atoms=result.atoms, ground_s=ground_s, solve_s=solve_s,
+                                models=result.models)
+        self.failures.sort(key=lambda f: (f[1], f[0], f[2]))
+        return out
+
+    def _window(self, start: int, end: int, carried: Scenario | None) -> Scenario:
+        """The scenario of steps ``start..end-1``, from the carried state when not the first."""
+        base = carried if carried is not None else self.scenario
+        events = tuple(replace(e, time=e.time - start) for e in self.scenario.events
+                       if start <= e.time < end)
+        return replace(base, events=events, steps=end - start)
+
+    def _carry(self, part: Scenario, result: SolveResult, start: int, end: int) -> Scenario:
+        """The next window's starting point: real state and beliefs at ``end``."""
+        init = tuple(symbol_to_term(a.arguments[0]) for a in result.atoms if a.name == "final_holds")
+        beliefs = tuple((chain_agents(a.arguments[0]), symbol_to_term(a.arguments[2]))
+                        for a in result.atoms if a.name == "final_bv")
+        objects = {n: ObjectSpec(o.appearance, {}) for n, o in part.objects.items()}
+        return replace(part, objects=objects, init=init, beliefs=beliefs)  # type: ignore[arg-type]
+
+    def _collect(self, result: SolveResult, parsed: list[Query], times: list[int], mine: list[int],
+                 start: int, explain: bool, out: list[list[Answer]]) -> None:
+        rows: dict[int, set[tuple[str, ...]]] = {i: set() for i in mine}
         for atom in result.atoms:
             if atom.name == "answer":
                 index, binding = atom.arguments
-                rows[index.number].append(tuple(symbol_to_value(v) for v in binding.arguments))
+                rows[index.number].add(tuple(symbol_to_value(v) for v in binding.arguments))
             elif atom.name == "failed":
                 event, step, why = atom.arguments
-                self.failures.append((str(event), step.number, str(why)))
-        self.failures.sort(key=lambda f: (f[1], f[0]))
-        out: list[list[Answer]] = []
-        for i, query in enumerate(parsed):
-            answers = []
-            for row in sorted(set(rows[i])):
-                bindings = dict(zip(query.variables, row, strict=True))
-                expl = explain_answer(query, bindings, times[i], result.atoms) if explain else None
-                answers.append(Answer(bindings=bindings, explanation=expl))
-            out.append(answers)
-        return out
+                self.failures.append((str(event), step.number + start, str(why)))
+        for i in mine:
+            for row in sorted(rows[i]):
+                bindings = dict(zip(parsed[i].variables, row, strict=True))
+                expl = (explain_answer(parsed[i], bindings, times[i] - start, result.atoms, start)
+                        if explain else None)
+                out[i].append(Answer(bindings=bindings, explanation=expl))
 
     def _parse(self, text: str, horizon: int) -> Query:
         query = parse_query(text)

@@ -54,34 +54,36 @@ def _chain_text(agents: list[str]) -> str:
     return text
 
 
-def _why(sym: clingo.Symbol) -> str:
+def _why(sym: clingo.Symbol, offset: int) -> str:
     name, args = sym.name, sym.arguments
     if name == "saw":
-        return f"saw {args[0]} at step {args[1]}"
+        return f"saw {args[0]} at step {args[1].number + offset}"
     if name == "heard":
-        return f"heard {args[0]} (from {args[1]}) at step {args[2]}"
+        return f"heard {args[0]} (from {args[1]}) at step {args[2].number + offset}"
     if name == "observed":
-        return f"looked at {args[0]} at time {args[1]}"
+        return f"looked at {args[0]} at time {args[1].number + offset}"
     if name == "peeked":
-        return f"peeked into {args[0]} at time {args[1]}"
+        return f"peeked into {args[0]} at time {args[1].number + offset}"
     if name == "initial":
-        return "believed it from the start"
+        return f"already believed it at time {offset}" if offset else "believed it from the start"
     return str(sym)
 
 
 def explain_answer(query: Query, bindings: dict[str, str], time: int,
-                   atoms: tuple[clingo.Symbol, ...]) -> Explanation:
-    """Explain one answer of ``query`` at ``time`` from the solved explanation atoms."""
+                   atoms: tuple[clingo.Symbol, ...], offset: int = 0) -> Explanation:
+    """Explain one answer of ``query`` at (window-local) ``time`` from the explanation atoms;
+    ``offset`` is the first step of the window, added to every step shown."""
     idx = _index(atoms)
     core, chain = query.core, [_fill(a, bindings) for a in query.chain]
     if chain and core.name in FLUENTS:
-        return _explain_belief(_chain_text(chain), " thinks ".join(chain), _fill(core, bindings), time, idx)
+        return _explain_belief(_chain_text(chain), " thinks ".join(chain), _fill(core, bindings), time,
+                               idx, offset)
     if core.name in FLUENTS:
         fluent = _fill(core, bindings)
         for sym in idx.get("xcause", []):
             if str(sym.arguments[0]) == fluent and sym.arguments[1].number == time:
-                return Explanation(rests_on=(f"{sym.arguments[2]} at step {sym.arguments[3]}",))
-        return Explanation(rests_on=("so from the start",))
+                return Explanation(rests_on=(f"{sym.arguments[2]} at step {sym.arguments[3].number + offset}",))
+        return Explanation(rests_on=(f"so since time {offset}" if offset else "so from the start",))
     if core.name == "false_belief":
         return _explain_false((_fill(core.args[0], bindings), _fill(core.args[1], bindings)), time, idx)
     if core.name == "should_give":
@@ -90,23 +92,23 @@ def explain_answer(query: Query, bindings: dict[str, str], time: int,
 
 
 def _explain_belief(chain: str, who: str, fluent: str, time: int,
-                    idx: dict[str, list[clingo.Symbol]]) -> Explanation:
+                    idx: dict[str, list[clingo.Symbol]], offset: int) -> Explanation:
     def mine(sym: clingo.Symbol, n: int = 2) -> bool:
         return (str(sym.arguments[0]) == chain and str(sym.arguments[1]) == fluent
                 and sym.arguments[n].number == time)
 
-    rests = [f"{who} {_why(s.arguments[3])}" for s in idx.get("xbecause", []) if mine(s)]
+    rests = [f"{who} {_why(s.arguments[3], offset)}" for s in idx.get("xbecause", []) if mine(s)]
     for sym in idx.get("xkept", []):
         obj, site, when = (symbol_to_value(a) for a in sym.arguments[1:])
         if str(sym.arguments[0]) == chain and fluent.startswith(f"at({obj},{site})"):
-            rests.append(f"at time {when} a look-alike stood at {site}, so the belief about {obj} was kept")
+            rests.append(f"at time {int(when) + offset} a look-alike stood at {site}, so the belief about {obj} was kept")
     missed = []
     for sym in sorted(idx.get("xmissed", []), key=lambda s: (s.arguments[4].number, str(s.arguments[3]))):
         if mine(sym):
             event, step = sym.arguments[3], sym.arguments[4].number
             away = [_away(s.arguments[3], step, idx) for s in idx.get("xmissed_by", [])
                     if str(s.arguments[0]) == chain and s.arguments[1] == event and s.arguments[2].number == step]
-            missed.append(f"{event} at step {step} ({'; '.join(away)})")
+            missed.append(f"{event} at step {step + offset} ({'; '.join(away)})")
     return Explanation(rests_on=tuple(rests), missed=tuple(missed))
 
 

@@ -1,9 +1,10 @@
 % belief.lp -- beliefs of any order, by the Principle of Inertia.
 %
-% Defines:   bpoint/2, blast/3, bv/4, believes/3, bwhy/4, kept_lookalike/4, retract/3
+% Defines:   bpoint/2, blast/3, bv/4, believes/3, final_bv/3, bwhy/4, kept_lookalike/4, retract/3
 % Reads:     world.lp, perception.lp; communication.lp (heard/4);
 %            optional: init_believes/2 (initial beliefs), need/2 (query demand: chain, time),
-%            need_raw/2 (the same for chains still to normalise)
+%            need_raw/2 (the same for chains still to normalise), carried/0 (time 0 continues
+%            an earlier window: init_believes/2 is the whole belief state, no defaults)
 % Constants: none
 % Paper:     Sec. III, Eq. (eqn:mindpg) and the Principle of Inertia; nested chains are our extension
 % Tested by: tests/rules/test_belief.py
@@ -16,6 +17,7 @@
 
 #defined need/2.
 #defined need_raw/2.
+#defined carried/0.
 #defined heard/4.
 
 % --- belief points and the point in force at each time ------------------------
@@ -32,7 +34,7 @@ bprev(C,T,L) :- bpoint(C,T), T > 0, blast(C,T-1,L).
 % object state is common knowledge at the start, unless the scenario says otherwise.
 init_key(C,K) :- init_believes(C,F), key(F,K).
 init_mid(C,K,F) :- init_believes(C,F), key(F,K).
-init_mid(C,val(O,K),val(O,K,V)) :- chain(C), init(val(O,K,V)), not init_key(C,val(O,K)).
+init_mid(C,val(O,K),val(O,K,V)) :- chain(C), init(val(O,K,V)), not init_key(C,val(O,K)), not carried.
 init_mid(C,loc(O),unknown) :- chain(C), object(O), not init_key(C,loc(O)).
 init_mid(C,room(A),unknown) :- chain(C), agent(A), not init_key(C,room(A)).
 bv(C,K,V,0) :- init_mid(C,K,V), not observing(C,0).
@@ -113,6 +115,9 @@ bwhy(C,F,T,observed(Y,T)) :- learnt(C,_,F,Y,T).
 bwhy(C,in(B,R),T,observed(R,T)) :- seen_in(C,B,R,T), not mid(C,room(B),in(B,R),T).
 bwhy(C,val(O,K,V),T,peeked(O,T)) :- obs_vals(C,O,T), holds(val(O,K,V),T), not mid(C,val(O,K),val(O,K,V),T).
 bwhy(C,F,0,initial) :- init_mid(C,_,F), bv(C,_,F,0), F != unknown.
+
+% --- the state at the last time point, handed to the next window of a long scenario ---
+final_bv(C,K,V) :- horizon(N), blast(C,N,L), bv(C,K,V,L), V != unknown.
 
 % --- beliefs at the times queries ask about ---------------------------------------
 need(N,T) :- need_raw(C,T), norm(C,N).

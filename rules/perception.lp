@@ -20,6 +20,7 @@
 #defined query_chain/1.
 #defined query_raw/1.
 #defined also_observes/3.
+#defined carried/0.
 #defined init_believes/2.
 
 % --- the actor of each event (its first argument) -----------------------------
@@ -94,7 +95,7 @@ sees_leave(C,A,T) :- leaves(A,R0,T), chain(C), witnesses(B,exit(A,R0),T) : chain
 % Look-around: at 0, and after an agent of C enters R with every agent of C then in R.
 arrives(A,R,T+1) :- ok(enter(A,R),T).
 lookaround(C,R,T) :- arrives(A,R,T), chain_agent(C,A), room_of(B,R,T) : chain_agent(C,B).
-lookaround(C,R,0) :- chain_first(C,A), room_of(A,R,0), room_of(B,R,0) : chain_agent(C,B).
+lookaround(C,R,0) :- not carried, chain_first(C,A), room_of(A,R,0), room_of(B,R,0) : chain_agent(C,B).
 obs_site(C,P,T) :- lookaround(C,R,T), in_room(P,R), open(P).
 obs_site(C,B,T) :- lookaround(C,R,T), room_of(B,R,T).
 obs_room(C,R,T) :- lookaround(C,R,T).

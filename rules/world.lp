@@ -1,6 +1,6 @@
 % world.lp -- the real world: event preconditions, effects and inertia.
 %
-% Defines:   time/1, key/2, value/3, holds/2, ok/2, failed/3, effect/3, mentions/3,
+% Defines:   time/1, key/2, value/3, holds/2, final_holds/1, ok/2, failed/3, effect/3, mentions/3,
 %            room_of/3, on_place_here/3, within_reach/3, place_here/3
 % Reads:     horizon/1, agent/1, object/1, place/1, room/1, in_room/2, init/1, happens/2,
 %            init_believes/2 (for the values it mentions)
@@ -121,5 +121,7 @@ mentions(swap(A,O1,O2),loc(O2),T) :- happens(swap(A,O1,O2),T).
 mentions(set(A,O,K,V),val(O,K),T) :- happens(set(A,O,K,V),T).
 mentioned(K,T) :- mentions(_,K,T).
 holds(F,T+1) :- effect(_,F,T).
+% The state at the last time point, handed to the next window of a long scenario.
+final_holds(F) :- horizon(N), holds(F,N).
 holds(F,T+1) :- holds(F,T), key(F,K), not mentioned(K,T), time(T+1).
 holds(F,T+1) :- holds(F,T), key(F,K), mentioned(K,T), time(T+1), failed(E,T,_) : mentions(E,K,T).

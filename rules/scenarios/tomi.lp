@@ -1,6 +1,6 @@
 % tomi.lp -- ToMi's labelling conventions (the generator of Le et al., EMNLP 2019), on top of the core.
 %
-% Defines:   open/1 (every place), tomi_pair/3, tomi_late/2; adds to obs_site/3 (at the horizon)
+% Defines:   open/1 (every place), tomi_pair/3, tomi_late/2, also_observes/3 (at the horizon)
 % Reads:     place/1, in_room/2, agent/1, happens/2, horizon/1; chain/1 (perception.lp)
 % Constants: none
 % Paper:     extension: benchmark conventions, documented in docs/benchmarks.md
@@ -28,4 +28,4 @@ tomi_late(C,R) :- tomi_pair(C,A,B), happens(enter(A2,R),_), agent(A2), A2 != A, 
 tomi_late(C,R) :- tomi_pair(C,_,_), happens(enter(_,R),T), happens(move(_,_,P),TM),
                   in_room(P,R), TM < T.
 % Such a chain sees every container of R at the last time point.
-obs_site(C,P,T) :- tomi_late(C,R), in_room(P,R), horizon(T).
+also_observes(C,P,T) :- tomi_late(C,R), in_room(P,R), horizon(T).
