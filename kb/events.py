@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import logging
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -26,7 +26,7 @@ log = logging.getLogger(__name__)
 __all__ = ["Extraction", "ParsedScene", "extract_events", "room_runs", "vote_attributes"]
 
 #: Order of events extracted at the same frame: rooms are entered first, left last.
-_ORDER = {"enter": 0, "take": 1, "put": 2, "move": 3, "exit": 4}
+_ORDER = {"enter": 0, "take": 1, "set": 2, "put": 3, "move": 4, "exit": 5}
 
 
 @dataclass(frozen=True, slots=True)
@@ -46,6 +46,10 @@ class ParsedScene:
         (T, A) int room index into ``rooms`` per frame, -1 in no room (or unseen).
     rooms : tuple[str, ...]
     places : dict[str, PlaceSpec]
+    states : dict[str, dict[str, str]]
+        Initial mutable state of objects (e.g. ``{"b01": {"content": "full"}}``), if perceived.
+    sets : tuple[tuple[int, str, str, str, str], ...]
+        Perceived state changes ``(frame, agent, object, key, value)`` (``set`` events).
     """
 
     name: str
@@ -55,6 +59,8 @@ class ParsedScene:
     agent_room: np.ndarray
     rooms: tuple[str, ...]
     places: dict[str, PlaceSpec]
+    states: dict[str, dict[str, str]] = field(default_factory=dict)
+    sets: tuple[tuple[int, str, str, str, str], ...] = ()
 
 
 @dataclass(frozen=True, slots=True)
@@ -197,10 +203,13 @@ def extract_events(parsed: ParsedScene, min_frames: int = 10) -> Extraction:
     """
     a_init, a_events = _agent_events(parsed, min_frames)
     o_init, o_events = _object_events(parsed, min_frames)
-    rows = sorted(a_events + o_events, key=lambda e: (e[0], _ORDER[e[1].name], str(e[1])))
-    events = tuple(Event(s, term, f"frame {f}") for s, (f, term, _) in enumerate(rows))
     placed = {str(t.args[0]) for t in o_init}
-    objects = {o: ObjectSpec(appearance=dict(attrs)) for o, attrs in parsed.objects.items() if o in placed}
+    s_events = [(f, Term("set", (a, o, k, v)), 1.0) for f, a, o, k, v in parsed.sets if o in placed]
+    o_init += [Term("val", (o, k, v)) for o, kv in parsed.states.items() if o in placed for k, v in kv.items()]
+    rows = sorted(a_events + o_events + s_events, key=lambda e: (e[0], _ORDER[e[1].name], str(e[1])))
+    events = tuple(Event(s, term, f"frame {f}") for s, (f, term, _) in enumerate(rows))
+    objects = {o: ObjectSpec(appearance=dict(attrs), state=dict(parsed.states.get(o, {})))
+               for o, attrs in parsed.objects.items() if o in placed}
     scenario = Scenario(
         name=parsed.name, agents=tuple(parsed.agents), rooms=tuple(parsed.rooms),
         places=dict(parsed.places), objects=objects, init=tuple(a_init + o_init), events=events,

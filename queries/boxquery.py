@@ -136,9 +136,9 @@ class BoxQA:
         return (*self._draw(pos[i], frame), self.parse.names[ent[i]])
 
     def _draw(self, pos: np.ndarray, frame: int) -> tuple[int, tuple | None]:
-        """The view that sees ``pos`` nearest (its camera in the same room) and a box there:
-        the detected box whose bottom centre is within ``SNAP_PX`` of the projection, else a
-        box drawn from the projection."""
+        """A view that sees ``pos`` and a box there. Views where a detected box has its bottom
+        centre within ``SNAP_PX`` of the projection come first (the object is seen there) and
+        give that box; otherwise a box drawn from the projection. Ties: nearest camera."""
         best = None
         for k, cam in enumerate(self.world.cameras):
             pts = np.array([pos, pos + [0, 0, CUP_HEIGHT]])
@@ -149,8 +149,9 @@ class BoxQA:
             h = max(float(uv[0, 1] - uv[1, 1]), 4.0)
             box = (float(uv[0, 0] - 0.4 * h), float(uv[0, 1] - h), 0.8 * h, h)
             snapped = self._snap(k, frame, uv[0])
-            if best is None or depth < best[0]:
-                best = (depth, k, snapped or box)
+            rank = (snapped is None, depth)
+            if best is None or rank < best[0]:
+                best = (rank, k, snapped or box)
         return (-1, None) if best is None else (best[1], best[2])
 
     def _snap(self, view: int, frame: int, uv: np.ndarray) -> tuple | None:

@@ -101,8 +101,10 @@ def parse_from_truth(scene) -> Parse:  # type: ignore[no-untyped-def]
             rel, _, val = value.partition(":")
             runs.append(StateRun(o, rel, val, a, b))
     _, specs = places_of(w)
+    states = {o.name: {k: v for k, v in o.attributes if k not in ("colour", "material")} for o in w.objects}
+    sets = tuple((e.frame, e.args[0], e.args[1], e.args[2], e.args[3]) for e in scene.events if e.name == "set")
     parsed = ParsedScene(scene.name, attrs, tuple(runs), agents, tl.agent_room.astype(np.int64),
-                         tuple(r.name for r in w.rooms), specs)
+                         tuple(r.name for r in w.rooms), specs, {k: v for k, v in states.items() if v}, sets)
     frame = np.repeat(np.arange(T), O)
     pelvis = tl.body[:, :, PELVIS].reshape(-1, 3).astype(np.float64)
     return Parse(
@@ -110,7 +112,7 @@ def parse_from_truth(scene) -> Parse:  # type: ignore[no-untyped-def]
         holder=(tl.held_by.reshape(-1) + 1).astype(np.int64),
         agent_frame=np.repeat(np.arange(T), len(agents)), agent=np.tile(np.arange(len(agents)), T),
         agent_position=pelvis * np.array([1.0, 1.0, 0.0]), names=names, agent_names=agents,
-        attrs=attrs, extraction=extract_events(parsed), source="truth",
+        attrs=attrs, extraction=extract_events(parsed, min_frames=1), source="truth",
     )  # fmt: skip
 
 
