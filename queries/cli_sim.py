@@ -73,13 +73,16 @@ def dataset_cmd(scenes: int | None, views: str, seed: int, frames: int | None, n
     n = scenarios if single_view else (scenes or 8)
     spec = DatasetSpec(scenes=n, views=1 if single_view else int(views), seed=seed,
                        frames=frames or (2506 if single_view else 2272), noise=noise, single_view=single_view)
-    with _progress(n, "building scenes", hide_progress) as bar:
+    per_scene = 1 + (spec.views if render != "none" else 0)  # build, then each rendered view
+    with _progress(n * per_scene, "building scenes", hide_progress) as bar:
         def after(scene, d):  # type: ignore[no-untyped-def]
-            if render != "none":
-                from perception.sim.render import render_scene
-
-                render_scene(scene, d, mode=render)
             bar.update(1)
+            if render != "none":
+                from perception.sim.render import RenderOptions, render_view
+
+                for v in range(spec.views):
+                    render_view(scene.timeline, v, d / f"view{v}", render, RenderOptions(seed=scene.seed))
+                    bar.update(1)
 
         index = build_dataset(spec, out, on_scene=after)
     for e in index:
