@@ -12,6 +12,7 @@ import logging
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
+import clingo
 import networkx as nx
 
 from kb.errors import QuerySyntaxError
@@ -88,11 +89,19 @@ class KB:
 
     def graph(self) -> nx.MultiDiGraph:
         """The temporal knowledge graph: reality and every first-order (and queried) belief."""
-        if getattr(self, "_graph", None) is None:
-            program = "\n".join([scenario_facts(self.scenario), "#show holds/2. #show bv/4."])
-            result = solve((*core_rules(), *self.rule_files), program, timeout=self.timeout,
-                           user_files=tuple(f.name for f in self.rule_files))
-            self._graph = build_graph(self.scenario, result.atoms)
+        if self._graph is None:
+            horizon, atoms, carried = self.scenario.horizon, [], None
+            spans = [(s, min(s + self.window, horizon)) for s in range(0, max(horizon, 1), self.window)]
+            for start, end in spans:
+                part = self._window(start, end, carried)
+                program = [scenario_facts(part), "carried." if carried else "",
+                           "#show holds/2. #show bv/4. #show final_holds/1. #show final_bv/3."]
+                result = solve((*core_rules(), *self.rule_files), "\n".join(program),
+                               timeout=self.timeout, user_files=tuple(f.name for f in self.rule_files))
+                atoms += [_shifted(a, start) for a in result.atoms
+                          if a.name in ("holds", "bv") and (a.arguments[-1].number < end - start or end == horizon)]
+                carried = self._carry(part, result, start, end)
+            self._graph = build_graph(self.scenario, atoms)
         return self._graph
 
     def ask(self, query: str, *, explain: bool = True) -> list[Answer]:
@@ -176,3 +185,9 @@ class KB:
                 f"(last time point {horizon})")
         return query
 
+
+
+def _shifted(atom: clingo.Symbol, offset: int) -> clingo.Symbol:
+    """``atom`` with its last argument (a time point) moved by ``offset``."""
+    *args, time = atom.arguments
+    return clingo.Function(atom.name, [*args, clingo.Number(time.number + offset)])

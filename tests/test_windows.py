@@ -42,3 +42,15 @@ def test_explanations_use_the_steps_of_the_whole_story():
     for mine, theirs in zip(windowed, whole, strict=True):
         # the same observation, named with the same step, unless it lies before the window
         assert str(mine.explanation) == str(theirs.explanation) or "already believed it" in str(mine.explanation)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_windowed_graph_equals_the_whole_one(seed: int):
+    import json
+
+    story = random_story(8000 + seed)
+
+    def edges(kb: KB) -> list[str]:
+        return sorted(json.dumps([u, v, d], sort_keys=True) for u, v, d in kb.graph().edges(data=True))
+
+    assert edges(replace(KB.from_scenario(story), window=2)) == edges(KB.from_scenario(story))
