@@ -33,20 +33,19 @@ __all__ = ["read_alphapose", "write_alphapose"]
 
 def write_alphapose(path: str | Path, table: PoseTable) -> None:
     """Write one view's person detections (and the features sidecar)."""
-    items = []
-    for i in range(len(table)):
-        kp = table.keypoints[i]
-        flat: list[float] = []
-        for x, y, c in kp:
-            flat += [round(float(x), 2), round(float(y), 2), round(float(c), 4)]
-        items.append({
-            "image_id": f"{int(table.frame[i]):06d}.png",
-            "category_id": 1,
-            "keypoints": flat,
-            "score": round(float(table.score[i]), 4),
-            "box": [round(float(v), 2) for v in table.box[i]],
-            "feature_row": i,
-        })
+    kp = table.keypoints.astype(np.float64)
+    kp = np.concatenate([np.round(kp[:, :, :2], 2), np.round(kp[:, :, 2:], 4)], axis=2).reshape(len(table), 51).tolist()
+    frames = table.frame.tolist()
+    scores = np.round(table.score.astype(np.float64), 4).tolist()
+    boxes = np.round(table.box.astype(np.float64), 2).tolist()
+    items = [{
+        "image_id": f"{frames[i]:06d}.png",
+        "category_id": 1,
+        "keypoints": kp[i],
+        "score": scores[i],
+        "box": boxes[i],
+        "feature_row": i,
+    } for i in range(len(table))]
     atomic_write_text(path, dumps_lines(items))
     save_npy(features_path(path), table.feature.astype(np.float32))
 

@@ -58,19 +58,23 @@ def frame_of_image_id(image_id: Any, where: str) -> int:
 
 def write_coco_results(path: str | Path, table: ObjectTable) -> None:
     """Write one view's object detections (and the features sidecar)."""
-    items = []
-    for i in range(len(table)):
-        items.append({
-            "image_id": int(table.frame[i]),
-            "category_id": CATEGORY_IDS[LABELS[int(table.label[i])]],
-            "bbox": [round(float(v), 2) for v in table.box[i]],
-            "score": round(float(table.score[i]), 4),
-            "attributes": {
-                "colour": {c: round(float(p), 4) for c, p in zip(COLOURS, table.colour[i], strict=True)},
-                "material": {m: round(float(p), 4) for m, p in zip(MATERIALS, table.material[i], strict=True)},
-            },
-            "feature_row": i,
-        })
+    # rounding in float64 gives the same decimals as round(float(v)) for these values
+    # (they were rounded to this precision when generated), and is vectorised
+    frames = table.frame.tolist()
+    cats = [CATEGORY_IDS[LABELS[k]] for k in table.label.tolist()]
+    boxes = np.round(table.box.astype(np.float64), 2).tolist()
+    scores = np.round(table.score.astype(np.float64), 4).tolist()
+    colours = np.round(table.colour.astype(np.float64), 4).tolist()
+    materials = np.round(table.material.astype(np.float64), 4).tolist()
+    items = [{
+        "image_id": frames[i],
+        "category_id": cats[i],
+        "bbox": boxes[i],
+        "score": scores[i],
+        "attributes": {"colour": dict(zip(COLOURS, colours[i], strict=True)),
+                       "material": dict(zip(MATERIALS, materials[i], strict=True))},
+        "feature_row": i,
+    } for i in range(len(table))]
     atomic_write_text(path, dumps_lines(items))
     save_npy(features_path(path), table.feature.astype(np.float32))
 
