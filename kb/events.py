@@ -138,7 +138,7 @@ def _agent_events(parsed: ParsedScene, min_frames: int) -> tuple[list[Term], lis
     return init, events
 
 
-def _smooth(runs: list[StateRun], min_frames: int) -> list[StateRun]:
+def _smooth(runs: list[StateRun], min_frames: int, noop_frames: int) -> list[StateRun]:
     """Merge equal neighbours, drop runs shorter than ``min_frames`` (all kept if all are
     short), merge again."""
 
@@ -152,10 +152,24 @@ def _smooth(runs: list[StateRun], min_frames: int) -> list[StateRun]:
         return out
 
     runs = merge(runs)
-    return merge([r for r in runs if r.end - r.start >= min_frames] or runs)
+    runs = merge([r for r in runs if r.end - r.start >= min_frames] or runs)
+    return merge([_unhold(runs, i, noop_frames) for i in range(len(runs))])
 
 
-def _object_events(parsed: ParsedScene, min_frames: int) -> tuple[list[Term], list[tuple[int, Term, float]]]:
+def _unhold(runs: list[StateRun], i: int, noop_frames: int) -> StateRun:
+    """A short held run between two runs at the same place is a person passing by (the
+    object never left): it becomes part of the surrounding ``at`` run."""
+    r = runs[i]
+    if (r.relation != "held" or noop_frames <= 0 or r.end - r.start >= noop_frames
+            or not 0 < i < len(runs) - 1):
+        return r
+    before, after = runs[i - 1], runs[i + 1]
+    if before.relation == after.relation == "at" and before.value == after.value:
+        return StateRun(r.entity, "at", before.value, r.start, r.end)
+    return r
+
+
+def _object_events(parsed: ParsedScene, min_frames: int, noop_frames: int) -> tuple[list[Term], list[tuple[int, Term, float]]]:
     names = tuple(parsed.objects)
     init: list[Term] = []
     events: list[tuple[int, Term, float]] = []
@@ -166,7 +180,7 @@ def _object_events(parsed: ParsedScene, min_frames: int) -> tuple[list[Term], li
         by_obj.setdefault(r.entity, []).append(r)
     for ent, runs in by_obj.items():
         o = names[ent]
-        runs = _smooth(sorted(runs, key=lambda r: r.start), min_frames)
+        runs = _smooth(sorted(runs, key=lambda r: r.start), min_frames, noop_frames)
         if not runs:
             continue
         first = runs[0]
@@ -195,14 +209,16 @@ def _nearest_actor(parsed: ParsedScene, place: str, frame: int) -> str | None:
     return min(here) if here else None
 
 
-def extract_events(parsed: ParsedScene, min_frames: int = 10) -> Extraction:
+def extract_events(parsed: ParsedScene, min_frames: int = 10, noop_frames: int = 0) -> Extraction:
     """The scenario of a parsed scene: one step per event, in frame order.
 
     Object state runs and room runs shorter than ``min_frames`` are treated as tracking
-    flicker and merged into their neighbours before events are read off.
+    flicker and merged into their neighbours before events are read off; with
+    ``noop_frames``, a held run shorter than that which ends where it began (same place) is
+    dropped too (a take and put back that moved nothing).
     """
     a_init, a_events = _agent_events(parsed, min_frames)
-    o_init, o_events = _object_events(parsed, min_frames)
+    o_init, o_events = _object_events(parsed, min_frames, noop_frames)
     placed = {str(t.args[0]) for t in o_init}
     s_events = [(f, Term("set", (a, o, k, v)), 1.0) for f, a, o, k, v in parsed.sets if o in placed]
     o_init += [Term("val", (o, k, v)) for o, kv in parsed.states.items() if o in placed for k, v in kv.items()]

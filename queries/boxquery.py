@@ -34,7 +34,8 @@ WRIST, ELBOW = 10, 8  # COCO-17 right wrist and elbow
 CUP_HEIGHT = 0.12  # metres, for boxes drawn from a projected position
 GATE_PX = 40.0  # locating a query box: farthest projected entity accepted, pixels
 HIP_Z = 0.9  # metres, height of the point matched to a person's box centre
-SNAP_PX = 12.0  # snapping an answer to a detected box, pixels
+SNAP_PX = 12.0
+MATCH_IOU = 0.3  # a query box and a detection of the same thing  # snapping an answer to a detected box, pixels
 
 
 @dataclass(frozen=True, slots=True)
@@ -61,11 +62,14 @@ def _bottom(box) -> np.ndarray:  # type: ignore[no-untyped-def]
 class BoxQA:
     """Box queries over one scene: its world (cameras, places), a parse, and its KB."""
 
-    def __init__(self, world, parse: Parse, detections=(), timeout: float = 120.0) -> None:  # type: ignore[no-untyped-def]
-        """``detections``: per-view object tables (``frame``, ``box`` columns) used to snap an
-        answer to the detected box nearest its projection; empty: boxes from projection only."""
+    def __init__(self, world, parse: Parse, detections=(), poses=(), timeout: float = 120.0) -> None:  # type: ignore[no-untyped-def]
+        """``detections`` / ``poses``: per-view object / person tables (``frame``, ``box``
+        columns). A query box is first matched to the detection of best IoU (> ``MATCH_IOU``)
+        and so to the entity the fusion gave it (``parse.assigned``); answers snap to the
+        detected box nearest their projection. Empty: projection only."""
         self.world = world
         self.detections = tuple(detections)
+        self.poses = tuple(poses)
         self.parse = parse
         self.kb = KB.from_scenario(parse.extraction.scenario, timeout=timeout)
         self.rooms = {p.name: p.room for p in world.places}
@@ -81,8 +85,30 @@ class BoxQA:
         ok &= self.world.rooms[r].contains(pos[:, :2])
         return uv, ok
 
+    def _by_detection(self, tables, kind: int, view: int, frame: int, box) -> int | None:  # type: ignore[no-untyped-def]
+        """Entity assigned to the detection of best IoU with ``box`` (None: no such match)."""
+        from queries.exp2 import iou
+
+        if view >= len(tables) or len(self.parse.assigned) == 0:
+            return None
+        table = tables[view]
+        a, b = np.searchsorted(table.frame, [frame, frame + 1])
+        if a == b:
+            return None
+        scores = [iou(box, tuple(r)) for r in table.box[a:b].astype(np.float64)]
+        p = int(np.argmax(scores))
+        if scores[p] <= MATCH_IOU:
+            return None
+        asg = self.parse.assigned
+        hit = asg[(asg[:, 0] == view) & (asg[:, 1] == frame) & (asg[:, 2] == kind) & (asg[:, 3] == p)]
+        return int(hit[0, 4]) if len(hit) else None
+
     def locate_object(self, view: int, frame: int, box) -> str | None:  # type: ignore[no-untyped-def]
-        """The joint object whose projection is nearest the box's bottom centre."""
+        """The entity of the matching detection, else the joint object whose projection is
+        nearest the box's bottom centre."""
+        e = self._by_detection(self.detections, 0, view, frame, box)
+        if e is not None and e < len(self.parse.names) and self.parse.names[e]:
+            return self.parse.names[e]
         ent, pos, _ = self.parse.objects_at(frame)
         if len(ent) == 0:
             return None
@@ -92,8 +118,12 @@ class BoxQA:
         return self.parse.names[ent[i]] if d[i] < GATE_PX else None
 
     def locate_agent(self, view: int, frame: int, box) -> str | None:  # type: ignore[no-untyped-def]
-        """The joint agent in the view's room whose hip point (``HIP_Z`` above its floor
-        position) projects nearest the box centre (robust to boxes clipped by the image)."""
+        """The entity of the matching person detection, else the joint agent in the view's
+        room whose hip point (``HIP_Z`` above its floor position) projects nearest the box
+        centre (robust to boxes clipped by the image)."""
+        e = self._by_detection(self.poses, 1, view, frame, box)
+        if e is not None and e < len(self.parse.agent_names) and self.parse.agent_names[e]:
+            return self.parse.agent_names[e]
         ag, pos = self.parse.agents_at(frame)
         keep = np.array([bool(self.parse.agent_names[a]) for a in ag], dtype=bool)
         ag, pos = ag[keep], pos[keep].copy()

@@ -112,7 +112,7 @@ def ask_box(script, seed, views, obj, person, t_q, truth):  # type: ignore[no-un
     if max(k_o, k_h) >= views:
         raise PerceptionInputError(f"views {k_o}, {k_h}: expected 0..{views - 1}")
     parse = parse_from_truth(scene) if truth else parse_from_fusion(scene)
-    ans = BoxQA(scene.world, parse, scene.objects).multi_view([(k_o, t_o, b_o, k_h, t_h, b_h, t_q)])[0]
+    ans = BoxQA(scene.world, parse, scene.objects, scene.poses).multi_view([(k_o, t_o, b_o, k_h, t_h, b_h, t_q)])[0]
     click.echo(json.dumps({"view": ans.view, "box": ans.box, "place": ans.place, "object": ans.obj,
                            "person": ans.agent, "why": ans.why}))  # fmt: skip
 

@@ -155,7 +155,7 @@ def score_multi_view(scenes, n_queries: int, seed: int, truth: bool = False) -> 
 
 def _qa(scene, truth: bool) -> BoxQA:  # type: ignore[no-untyped-def]
     parse = parse_from_truth(scene) if truth else parse_from_fusion(scene)
-    return BoxQA(scene.world, parse, scene.objects)
+    return BoxQA(scene.world, parse, scene.objects, scene.poses)
 
 
 def gt_should_give(scene, a: int, x: int, t: int) -> int | None:  # type: ignore[no-untyped-def]

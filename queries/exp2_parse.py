@@ -12,7 +12,7 @@ never read by :func:`parse_from_fusion`.
 from __future__ import annotations
 
 import logging
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -29,6 +29,10 @@ log = logging.getLogger(__name__)
 __all__ = ["Parse", "parse_from_fusion", "parse_from_truth", "places_of"]
 
 PELVIS = 18
+#: Held runs shorter than this that end at their starting place could be dropped (fusion
+#: only). 90 frames was tried on the development scenes of dataset seed 0 and did not help
+#: (single-view true belief 0.88 -> 0.89, false belief 0.05 -> 0.00), so it is off.
+NOOP_FRAMES = 0
 #: Appearance vocabulary of the voted attributes: detector label as ``kind``.
 CLASSES = {"colour": COLOURS, "material": MATERIALS, "kind": LABELS}
 
@@ -39,7 +43,9 @@ class Parse:
 
     ``frame, entity, position (R, 3) m, holder`` are object rows (holder 0 free, j+1 held by
     agent j); ``agent_frame, agent, agent_position (Q, 3) m`` agent rows; ``names[e]`` is
-    entity e's object name (``""`` for entities left out); ``agent_names[j]`` likewise.
+    entity e's object name (``""`` for entities left out); ``agent_names[j]`` likewise;
+    ``assigned`` (P, 5) rows ``view, frame, kind (0 object, 1 agent), proposal, entity`` of
+    the detections given to each entity (empty for the truth parse).
     """
 
     frame: np.ndarray
@@ -54,6 +60,7 @@ class Parse:
     attrs: dict[str, dict[str, str]]
     extraction: Extraction
     source: str
+    assigned: np.ndarray = field(default_factory=lambda: np.zeros((0, 5), dtype=np.int64))
 
     def objects_at(self, frame: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(entity (M,), position (M, 3), holder (M,)) of named objects live at ``frame``."""
@@ -188,5 +195,5 @@ def parse_from_fusion(scene, config: FusionConfig | None = None) -> Parse:  # ty
         frame=res.frame[keep], entity=res.entity[keep], position=res.position[keep], holder=res.holder[keep],
         agent_frame=res.agent_frame, agent=res.agent, agent_position=res.agent_position,
         names=names, agent_names=agent_names, attrs={n: votes[int(n[1:])] for n in obj_names},
-        extraction=extract_events(parsed), source="fusion",
+        extraction=extract_events(parsed, noop_frames=NOOP_FRAMES), source="fusion", assigned=res.assigned,
     )  # fmt: skip
