@@ -8,10 +8,17 @@ from __future__ import annotations
 
 import logging
 import sys
-from collections.abc import Iterator
+from collections.abc import Callable, Iterable, Iterator
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import click
+
+if TYPE_CHECKING:
+    from perception.readers import Frame, FrameSource
+    from perception.records import Detection, Pose
+
+    Runner = Callable[[Iterable[list[Frame]]], Iterator[Detection | Pose]]
 
 log = logging.getLogger(__name__)
 
@@ -45,7 +52,7 @@ def check_model(config: Path, model: Path | None) -> None:
     click.echo("outputs: " + ", ".join(backend.session.output_names))
 
 
-def _progress(steps: Iterator, length: int, hide: bool, label: str) -> Iterator:
+def _progress(steps: Iterator[list[Frame]], length: int, hide: bool, label: str) -> Iterator[list[Frame]]:
     if hide or not sys.stderr.isatty():
         yield from steps
         return
@@ -94,27 +101,25 @@ def detect(views: tuple[Path, ...], detector_yaml: Path | None, pose_yaml: Path 
     click.echo(f"{count} records written to {output_file}")
 
 
-def _builtin_runner(sources, plates, pose_yaml, reid_yaml, attr_yaml):  # type: ignore[no-untyped-def]
+def _builtin_runner(sources: list[FrameSource], plates: tuple[Path, ...], pose_yaml: Path | None,
+                    reid_yaml: Path | None, attr_yaml: Path | None) -> Runner:
     from perception.detect.run import detectors_for_views, run_builtin
-    from perception.onnx import load_backend
-    from perception.onnx.pipeline import refine
+    from perception.onnx.pipeline import load_models, refine
 
     detectors = detectors_for_views(sources, plates=plates)
-    optional = zip((pose_yaml, reid_yaml, attr_yaml), ("pose", "reid", "attributes"), strict=True)
-    models = [load_backend(y, task=t) if y else None for y, t in optional]
-    if not any(models):
+    _, pose, reid, attributes = load_models(None, pose_yaml, reid_yaml, attr_yaml)
+    if pose is None and reid is None and attributes is None:
         return lambda steps: run_builtin(steps, detectors)
-    return lambda steps: run_builtin(steps, detectors, lambda f, d, p: refine(f, d, p, *models))
+    return lambda steps: run_builtin(steps, detectors, lambda f, d, p: refine(f, d, p, pose, reid, attributes))
 
 
 def _onnx_runner(detector_yaml: Path, pose_yaml: Path | None, reid_yaml: Path | None,
-                 attr_yaml: Path | None):  # type: ignore[no-untyped-def]
-    from perception.onnx import load_backend
-    from perception.onnx.pipeline import Models, run_models
+                 attr_yaml: Path | None) -> Runner:
+    from perception.onnx.pipeline import Models, load_models, run_models
 
-    optional = zip((pose_yaml, reid_yaml, attr_yaml), ("pose", "reid", "attributes"), strict=True)
-    models = Models(load_backend(detector_yaml, task="detector"),
-                    *(load_backend(y, task=t) if y else None for y, t in optional))
+    detector, pose, reid, attributes = load_models(detector_yaml, pose_yaml, reid_yaml, attr_yaml)
+    assert detector is not None  # a path was given
+    models = Models(detector, pose, reid, attributes)
     return lambda steps: run_models(steps, models)
 
 

@@ -15,7 +15,7 @@ import tempfile
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 from perception.onnx.backends import (
     AttributeClassifier,
@@ -29,7 +29,9 @@ from perception.records import Detection, Pose
 
 log = logging.getLogger(__name__)
 
-__all__ = ["Models", "process_frame", "record_to_json", "refine", "run_models", "write_jsonl"]
+_B = TypeVar("_B")
+
+__all__ = ["Models", "load_models", "process_frame", "record_to_json", "refine", "run_models", "write_jsonl"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -41,6 +43,23 @@ class Models:
     reid: ReidEmbedder | None = None
     attributes: AttributeClassifier | None = None
     person_label: str = "person"
+
+
+def load_models(detector: Path | None, pose: Path | None = None, reid: Path | None = None,
+                attributes: Path | None = None) -> tuple[ObjectDetector | None, PoseEstimator | None,
+                                                         ReidEmbedder | None, AttributeClassifier | None]:
+    """The backends of the given model YAMLs (None where none is given), each checked for its task."""
+    from perception.onnx.backends import load_backend
+
+    def one(path: Path | None, task: str, cls: type[_B]) -> _B | None:
+        if path is None:
+            return None
+        backend = load_backend(path, task=task)
+        assert isinstance(backend, cls)  # load_backend(task=...) guarantees the class
+        return backend
+
+    return (one(detector, "detector", ObjectDetector), one(pose, "pose", PoseEstimator),
+            one(reid, "reid", ReidEmbedder), one(attributes, "attributes", AttributeClassifier))
 
 
 def process_frame(frame: Frame, models: Models) -> list[Detection | Pose]:
