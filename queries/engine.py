@@ -51,7 +51,7 @@ class KB:
     last: SolveResult | None = None
     _graph: nx.MultiDiGraph | None = field(default=None, repr=False)
     #: Steps solved at once; longer scenarios are solved window by window (bounded memory).
-    window: int = 2000
+    window: int = 1000
 
     @classmethod
     def from_scenario(cls, scenario: Scenario | str | Path,
