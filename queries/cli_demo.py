@@ -32,7 +32,9 @@ def _guarded(step: str, fn, *args):  # type: ignore[no-untyped-def]
         raise
     except Exception as err:
         log.debug("%s failed", step, exc_info=True)
-        raise DemoFailed(f"{step} failed: {type(err).__name__}: {err} (run with -vv for the traceback)") from err
+        raise DemoFailed(
+            f"{step} failed: {type(err).__name__}: {err} (run with -vv for the traceback)"
+        ) from err
 
 
 def _summary(pipe) -> None:  # type: ignore[no-untyped-def]
@@ -48,20 +50,49 @@ def _summary(pipe) -> None:  # type: ignore[no-untyped-def]
 
 
 @click.command()
-@click.option("--out", "out", default="demo-out", show_default=True, type=click.Path(path_type=Path),
-              help="Folder for videos, report.html and kb.json.")
+@click.option(
+    "--out",
+    "out",
+    default="demo-out",
+    show_default=True,
+    type=click.Path(path_type=Path),
+    help="Folder for videos, report.html and kb.json.",
+)
 @click.option("--seed", default=0, show_default=True, help="Seed of the renderer's noise.")
-@click.option("--scene", "scene", default="fig3_twin_cups", show_default=True,
-              help="Scene script: a paper set-up name (beliefkb sim list) or a YAML file.")
-@click.option("--stride", default=3, show_default=True, type=click.IntRange(1, 30),
-              help="Process every N-th simulator frame (the videos hold only those).")
-@click.option("--frames", default=0, show_default=True, type=click.IntRange(0),
-              help="Cut or pad the scene to this many frames (0: the script's own).")
+@click.option(
+    "--scene",
+    "scene",
+    default="fig3_twin_cups",
+    show_default=True,
+    help="Scene script: a paper set-up name (beliefkb sim list) or a YAML file.",
+)
+@click.option(
+    "--stride",
+    default=3,
+    show_default=True,
+    type=click.IntRange(1, 30),
+    help="Process every N-th simulator frame (the videos hold only those).",
+)
+@click.option(
+    "--frames",
+    default=0,
+    show_default=True,
+    type=click.IntRange(0),
+    help="Cut or pad the scene to this many frames (0: the script's own).",
+)
 @click.option("--hide-progress", is_flag=True, help="No progress bars.")
 @click.option("--text", is_flag=True, help="Run the text Sally-Anne demo instead (no video).")
 @click.pass_context
-def demo(ctx: click.Context, out: Path, seed: int, scene: str, stride: int, frames: int,
-         hide_progress: bool, text: bool) -> None:
+def demo(
+    ctx: click.Context,
+    out: Path,
+    seed: int,
+    scene: str,
+    stride: int,
+    frames: int,
+    hide_progress: bool,
+    text: bool,
+) -> None:
     """Simulate the paper's Figure 3 scene, render four videos, detect, fuse, reason, report.
 
     \b
@@ -77,7 +108,9 @@ def demo(ctx: click.Context, out: Path, seed: int, scene: str, stride: int, fram
         return
     from queries.demo_sim import DemoOptions, run_demo
 
-    opt = DemoOptions(out=out, seed=seed, scene=scene, stride=stride, frames=frames, hide_progress=hide_progress)
+    opt = DemoOptions(
+        out=out, seed=seed, scene=scene, stride=stride, frames=frames, hide_progress=hide_progress
+    )
     pipe = _guarded("demo", run_demo, opt)
     _summary(pipe)
     click.echo(f"wrote {out / 'report.html'} and {out / 'kb.json'}")
@@ -85,20 +118,49 @@ def demo(ctx: click.Context, out: Path, seed: int, scene: str, stride: int, fram
 
 @click.command("run")
 @click.argument("views", nargs=-1, type=click.Path(exists=True, path_type=Path))
-@click.option("--calibration", required=True, type=click.Path(exists=True, path_type=Path),
-              help="calibration.json (cameras per view, docs/simulator.md).")
-@click.option("--places", required=True, type=click.Path(exists=True, path_type=Path),
-              help="place_map.json (rooms and places, docs/simulator.md).")
-@click.option("--detections", type=click.Path(exists=True, path_type=Path),
-              help="JSON Lines records of 'beliefkb perception detect' instead of running the built-in detector.")
-@click.option("--rules", "rules", multiple=True, type=click.Path(exists=True, path_type=Path),
-              help="Extra rule file (.lp); repeatable.")
-@click.option("--ask", "queries", multiple=True, metavar="QUERY",
-              help="Query to answer in the report (default: at(O, P) for every object); repeatable.")
+@click.option(
+    "--calibration",
+    required=True,
+    type=click.Path(exists=True, path_type=Path),
+    help="calibration.json (cameras per view, docs/simulator.md).",
+)
+@click.option(
+    "--places",
+    required=True,
+    type=click.Path(exists=True, path_type=Path),
+    help="place_map.json (rooms and places, docs/simulator.md).",
+)
+@click.option(
+    "--detections",
+    type=click.Path(exists=True, path_type=Path),
+    help="JSON Lines records of 'beliefkb perception detect' instead of running the built-in detector.",
+)
+@click.option(
+    "--rules",
+    "rules",
+    multiple=True,
+    type=click.Path(exists=True, path_type=Path),
+    help="Extra rule file (.lp); repeatable.",
+)
+@click.option(
+    "--ask",
+    "queries",
+    multiple=True,
+    metavar="QUERY",
+    help="Query to answer in the report (default: at(O, P) for every object); repeatable.",
+)
 @click.option("--out", "out", default="run-out", show_default=True, type=click.Path(path_type=Path))
 @click.option("--hide-progress", is_flag=True, help="No progress bars.")
-def run(views: tuple[Path, ...], calibration: Path, places: Path, detections: Path | None,
-        rules: tuple[Path, ...], queries: tuple[str, ...], out: Path, hide_progress: bool) -> None:
+def run(
+    views: tuple[Path, ...],
+    calibration: Path,
+    places: Path,
+    detections: Path | None,
+    rules: tuple[Path, ...],
+    queries: tuple[str, ...],
+    out: Path,
+    hide_progress: bool,
+) -> None:
     """Run the pipeline on your own VIEWS (videos or image folders, one per view, in view order).
 
     \b
@@ -110,8 +172,16 @@ def run(views: tuple[Path, ...], calibration: Path, places: Path, detections: Pa
     """
     from queries.demo_user import RunOptions, run_user
 
-    opt = RunOptions(out=out, calibration=calibration, places=places, views=views, detections=detections,
-                     rules=rules, queries=queries, hide_progress=hide_progress)
+    opt = RunOptions(
+        out=out,
+        calibration=calibration,
+        places=places,
+        views=views,
+        detections=detections,
+        rules=rules,
+        queries=queries,
+        hide_progress=hide_progress,
+    )
     pipe = _guarded("run", run_user, opt)
     _summary(pipe)
     click.echo(f"wrote {out / 'report.html'} and {out / 'kb.json'}")

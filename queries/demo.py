@@ -72,7 +72,7 @@ class Timings:
 
     def as_dict(self) -> dict[str, float]:
         """Step -> seconds, plus the total."""
-        out = {k: round(getattr(self, k), 3) for k in self.__slots__}  # type: ignore[attr-defined]
+        out = {k: round(getattr(self, k), 3) for k in self.__slots__}
         out["total"] = round(sum(out.values()), 3)
         return out
 
@@ -92,7 +92,9 @@ class Pipeline:
     object_names: dict[int, str] = field(default_factory=dict)  # entity -> name
     agent_names: dict[int, str] = field(default_factory=dict)
     truth_named: set[str] = field(default_factory=set)  # names given from the ground truth
-    runs: list[StateRun] = field(default_factory=list)  # renamed: entity = object order, value = names
+    runs: list[StateRun] = field(
+        default_factory=list
+    )  # renamed: entity = object order, value = names
     extraction: Any = None
     kb: Any = None
     answers: list[Any] = field(default_factory=list)  # queries.report.QA
@@ -133,8 +135,14 @@ def read_and_detect(pipe: Pipeline, hide: bool, background_frames: int = 25) -> 
 def fusion_config(surfaces: np.ndarray, stride: int) -> FusionConfig:
     """The default config with the place map, its per-frame quantities scaled to ``stride``."""
     base = FusionConfig()
-    return replace(base, surfaces=surfaces, tau=base.tau * stride, tau_object=base.tau_object * stride,
-                   max_speed=base.max_speed * stride, take_after=max(2, base.take_after // stride))
+    return replace(
+        base,
+        surfaces=surfaces,
+        tau=base.tau * stride,
+        tau_object=base.tau_object * stride,
+        max_speed=base.max_speed * stride,
+        take_after=max(2, base.take_after // stride),
+    )
 
 
 def fuse(pipe: Pipeline, surfaces: np.ndarray, hide: bool) -> None:
@@ -143,7 +151,10 @@ def fuse(pipe: Pipeline, surfaces: np.ndarray, hide: bool) -> None:
     fusion = JointFusion(pipe.cameras, fusion_config(surfaces, pipe.stride), len(ATTRIBUTES))
     dims = _feature_dims(pipe)
     for t in progress(range(len(pipe.cups)), len(pipe.cups), "fuse     ", hide):
-        views = [_proposals(v, t, pipe.cups[t][v], pipe.poses[t][v], dims) for v in range(len(pipe.cameras))]
+        views = [
+            _proposals(v, t, pipe.cups[t][v], pipe.poses[t][v], dims)
+            for v in range(len(pipe.cameras))
+        ]
         fusion.step(t, views)
     pipe.fusion = fusion.result()
     pipe.timings.fusion += time.perf_counter() - start
@@ -153,7 +164,10 @@ def _feature_dims(pipe: Pipeline) -> tuple[int, int]:
     """Feature lengths of cups and people (0 if none has one)."""
     dims = []
     for records in (pipe.cups, pipe.poses):
-        found = next((r.feature for step in records for view in step for r in view if r.feature is not None), None)
+        found = next(
+            (r.feature for step in records for view in step for r in view if r.feature is not None),
+            None,
+        )
         dims.append(0 if found is None else len(found))
     return dims[0], dims[1]
 
@@ -185,8 +199,14 @@ def default_names(pipe: Pipeline) -> None:
                 names[ident] = f"{prefix}{ident}"
 
 
-def name_from_truth(names: dict[int, str], true_xy: np.ndarray, true_names: Sequence[str],
-                    frame: np.ndarray, ident: np.ndarray, pos: np.ndarray) -> set[str]:
+def name_from_truth(
+    names: dict[int, str],
+    true_xy: np.ndarray,
+    true_names: Sequence[str],
+    frame: np.ndarray,
+    ident: np.ndarray,
+    pos: np.ndarray,
+) -> set[str]:
     """Give each true track (``true_xy`` (T, K, 2) metres) the name of the kept identity it
     is most often within :data:`NEAR` of, one identity per true track (Hungarian on the counts).
 
@@ -223,7 +243,9 @@ def _room_of(xy: np.ndarray, rooms: Sequence[tuple[str, float, float, float, flo
     return out
 
 
-def agent_rooms(pipe: Pipeline, rooms: Sequence[tuple[str, float, float, float, float]]) -> np.ndarray:
+def agent_rooms(
+    pipe: Pipeline, rooms: Sequence[tuple[str, float, float, float, float]]
+) -> np.ndarray:
     """(T, A) room index of each named agent per step while it is observed, else -1."""
     res = pipe.fusion
     assert res is not None
@@ -239,7 +261,9 @@ def agent_rooms(pipe: Pipeline, rooms: Sequence[tuple[str, float, float, float, 
     return out
 
 
-def named_runs(pipe: Pipeline, places: Sequence[Place]) -> tuple[dict[str, dict[str, str]], list[StateRun]]:
+def named_runs(
+    pipe: Pipeline, places: Sequence[Place]
+) -> tuple[dict[str, dict[str, str]], list[StateRun]]:
     """Objects (name -> voted appearance) and their state runs in names, for the scenario.
 
     Identities without a name, or never at a known place nor held by a named agent, are dropped.
@@ -277,7 +301,7 @@ def scenario_places(places: Sequence[Any]) -> tuple[dict[str, PlaceSpec], list[P
     """Rule-base places and fusion places of a simulator-style place list."""
     specs = {p.name: PlaceSpec(room=p.room, open=bool(p.kind == "surface" or p.visible_inside))
              for p in places}  # fmt: skip
-    regions = [Place(p.name, *map(float, p.region), float(p.z)) for p in places]
+    regions = [Place(p.name, *(float(v) for v in p.region[:4]), z=float(p.z)) for p in places]
     return specs, regions
 
 
@@ -285,8 +309,10 @@ def check_names_unique(names: Iterable[str], where: str) -> None:
     """Refuse a place map whose names collide with the generated identity names."""
     clash = sorted(n for n in names if n[:1] in "oa" and n[1:].isdigit())
     if clash:
-        raise BeliefKBError(f"{where}: place or room names {', '.join(clash)} look like identity "
-                            "names (o<k>, a<k>); expected other names")
+        raise BeliefKBError(
+            f"{where}: place or room names {', '.join(clash)} look like identity "
+            "names (o<k>, a<k>); expected other names"
+        )
 
 
 @dataclass(frozen=True, slots=True)
@@ -301,9 +327,14 @@ class QA:
     correct: bool | None
 
 
-def reason(pipe: Pipeline, name: str, rooms: Sequence[tuple[str, float, float, float, float]],
-           place_specs: dict[str, PlaceSpec], regions: Sequence[Place],
-           rules: Sequence[str | Path] = ()) -> None:
+def reason(
+    pipe: Pipeline,
+    name: str,
+    rooms: Sequence[tuple[str, float, float, float, float]],
+    place_specs: dict[str, PlaceSpec],
+    regions: Sequence[Place],
+    rules: Sequence[str | Path] = (),
+) -> None:
     """Events from the fused state runs, then the KB (rule base) over them."""
     from kb.events import ParsedScene, extract_events
     from queries.engine import KB
@@ -323,7 +354,9 @@ def reason(pipe: Pipeline, name: str, rooms: Sequence[tuple[str, float, float, f
     pipe.timings.reasoning += time.perf_counter() - start
 
 
-def where_text(kb: Any, obj: str, believer: str | None) -> tuple[tuple[str, ...], tuple[str, ...], tuple[str, ...]]:
+def where_text(
+    kb: Any, obj: str, believer: str | None
+) -> tuple[tuple[str, ...], tuple[str, ...], tuple[str, ...]]:
     """Queries, answers ("at table2", "held by h02") and explanations of where ``obj`` is
     (``believer`` None) or where ``believer`` thinks it is, at the last time point."""
     wrap = (lambda f: f"believes({believer}, {f})") if believer else (lambda f: f)
@@ -337,16 +370,24 @@ def where_text(kb: Any, obj: str, believer: str | None) -> tuple[tuple[str, ...]
     return queries, tuple(answers), tuple(why)
 
 
-def ask_where(pipe: Pipeline, question: str, obj: str, believer: str | None, truth: str | None) -> QA:
-    """Answer one "where is / where does X think" question; unknown names are answered as such."""
+def ask_where(
+    pipe: Pipeline, question: str, obj: str, believer: str | None, truth: str | None, kb: Any = None
+) -> QA:
+    """Answer one "where is / where does X think" question; unknown names are answered as such.
+
+    ``kb`` defaults to the pipeline's KB (the demo also asks a KB built from the true events).
+    """
     start = time.perf_counter()
-    scen = pipe.kb.scenario
+    kb = kb or pipe.kb
+    scen = kb.scenario
     missing = [n for n in (obj, believer) if n and n not in scen.objects and n not in scen.agents]
     if missing:
-        answers: tuple[str, ...] = (f"not answerable: {', '.join(missing)} not identified by the pipeline",)
+        answers: tuple[str, ...] = (
+            f"not answerable: {', '.join(missing)} not identified by the pipeline",
+        )
         qa = QA(question, (), answers, ("",), truth, False if truth else None)
     else:
-        queries, answers, why = where_text(pipe.kb, obj, believer)
+        queries, answers, why = where_text(kb, obj, believer)
         correct = None if truth is None else (answers == (truth,))
         qa = QA(question, queries, answers or ("no answer",), why or ("",), truth, correct)
     pipe.answers.append(qa)

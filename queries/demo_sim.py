@@ -19,6 +19,7 @@ import cv2
 import numpy as np
 
 from kb.errors import PerceptionInputError
+from kb.model import Event, ObjectSpec, Scenario, Term
 from queries.demo import (
     Pipeline,
     ask_where,
@@ -92,6 +93,46 @@ def _token_text(tok) -> str | None:  # type: ignore[no-untyped-def]
     return f"held by {tok[1]}" if tok[0] == "held" else f"at {tok[1]}"
 
 
+def truth_scenario(scene) -> Scenario:  # type: ignore[no-untyped-def]
+    """The scene's true initial state and events (``reach`` left out) as a rule-base scenario.
+
+    Asked beside the pipeline's scenario, it separates reasoning errors from perception errors.
+    """
+    tl, w = scene.timeline, scene.world
+    init = []
+    for j, a in enumerate(w.agents):
+        r = int(tl.agent_room[0, j])
+        init.append(Term("in", (a.name, w.rooms[r].name)) if r >= 0 else Term("out", (a.name,)))
+    for o, obj in enumerate(w.objects):
+        h = int(tl.held_by[0, o])
+        init.append(Term("held", (obj.name, w.agents[h].name)) if h >= 0
+                    else Term("at", (obj.name, w.places[int(tl.place_of[0, o])].name)))  # fmt: skip
+    true = [e for e in scene.events if e.name != "reach"]
+    events = tuple(Event(i, Term(e.name, e.args), f"frame {e.frame}") for i, e in enumerate(true))
+    specs, _ = scenario_places(w.places)
+    objects = {o.name: ObjectSpec(appearance={k: o.attr(k) for k in ("colour", "material")})
+               for o in w.objects}  # fmt: skip
+    return Scenario(name=f"{scene.name} (true events)", agents=tuple(a.name for a in w.agents),
+                    rooms=tuple(r.name for r in w.rooms), places=specs, objects=objects,
+                    init=tuple(init), events=events, source="simulator truth")  # fmt: skip
+
+
+def _ask_truth(pipe: Pipeline, scene, obj: str, believer: str, o: int, last: int) -> None:  # type: ignore[no-untyped-def]
+    """The same questions on the true events (reasoning alone, no perception)."""
+    from perception.sim.beliefs import true_token
+    from queries.engine import KB
+
+    start = time.perf_counter()
+    kb = KB.from_scenario(truth_scenario(scene))
+    pipe.timings.reasoning += time.perf_counter() - start
+    where = _token_text(true_token(scene.timeline, o, last))
+    thinks = _token_text(scene.beliefs.location(believer, obj, last))
+    ask_where(pipe, f"[true events] Where is {obj} now?", obj, None, where, kb)
+    ask_where(
+        pipe, f"[true events] Where does {believer} think {obj} is?", obj, believer, thinks, kb
+    )
+
+
 def run_demo(opt: DemoOptions) -> Pipeline:
     """The whole demo; returns the :class:`Pipeline` (the report is written to ``opt.out``)."""
     from perception.sim.api import build_scene
@@ -110,7 +151,11 @@ def run_demo(opt: DemoOptions) -> Pipeline:
     pipe.timings.render = time.perf_counter() - start
     read_and_detect(pipe, opt.hide_progress)
     place_specs, regions = scenario_places(scene.world.places)
-    fuse(pipe, np.array([[*r.region, r.z] for r in scene.world.places]).reshape(-1, 5), opt.hide_progress)
+    fuse(
+        pipe,
+        np.array([[*r.region, r.z] for r in scene.world.places]).reshape(-1, 5),
+        opt.hide_progress,
+    )
     default_names(pipe)
     _truth_names(pipe, scene)
     rooms = [(r.name, r.x0, r.y0, r.x1, r.y1) for r in scene.world.rooms]
@@ -120,11 +165,21 @@ def run_demo(opt: DemoOptions) -> Pipeline:
     obj = "c00" if "c00" in objects else objects[0]
     believer = scene.world.agents[0].name
     o = objects.index(obj)
-    ask_where(pipe, f"Where is {obj} now?", obj, None, _token_text(true_token(scene.timeline, o, last)))
-    ask_where(pipe, f"Where does {believer} think {obj} is?", obj, believer,
-              _token_text(scene.beliefs.location(believer, obj, last)))
+    ask_where(
+        pipe, f"Where is {obj} now?", obj, None, _token_text(true_token(scene.timeline, o, last))
+    )
+    ask_where(
+        pipe,
+        f"Where does {believer} think {obj} is?",
+        obj,
+        believer,
+        _token_text(scene.beliefs.location(believer, obj, last)),
+    )
+    _ask_truth(pipe, scene, obj, believer, o, last)
     start = time.perf_counter()
     pipe.kb.save(opt.out / "kb.json")
-    write_report(pipe, opt.out / "report.html", rooms, truth_events=[(e.frame, e.term) for e in scene.events])
+    write_report(
+        pipe, opt.out / "report.html", rooms, truth_events=[(e.frame, e.term) for e in scene.events]
+    )
     pipe.timings.report = time.perf_counter() - start
     return pipe

@@ -57,16 +57,33 @@ def _record(row: dict, where: str) -> Detection | Pose:  # type: ignore[type-arg
         feature = np.asarray(row["feature"], np.float32) if "feature" in row else None
         box = tuple(float(v) for v in row["box"])
         if row["kind"] == "pose":
-            return Pose(int(row["view"]), int(row["frame"]), box, float(row["score"]),  # type: ignore[arg-type]
-                        np.asarray(row["keypoints"], np.float32).reshape(17, 3), feature)
-        return Detection(int(row["view"]), int(row["frame"]), box, float(row["score"]),  # type: ignore[arg-type]
-                         str(row.get("label", "object")), dict(row.get("attributes", {})), feature)
+            return Pose(
+                int(row["view"]),
+                int(row["frame"]),
+                box,
+                float(row["score"]),  # type: ignore[arg-type]
+                np.asarray(row["keypoints"], np.float32).reshape(17, 3),
+                feature,
+            )
+        return Detection(
+            int(row["view"]),
+            int(row["frame"]),
+            box,
+            float(row["score"]),  # type: ignore[arg-type]
+            str(row.get("label", "object")),
+            dict(row.get("attributes", {})),
+            feature,
+        )
     except (KeyError, TypeError, ValueError) as err:
-        raise PerceptionInputError(f"{where}: bad record ({type(err).__name__}: {err}); expected kind, view, "
-                                   "frame, box [x, y, w, h], score (and keypoints for poses)") from err
+        raise PerceptionInputError(
+            f"{where}: bad record ({type(err).__name__}: {err}); expected kind, view, "
+            "frame, box [x, y, w, h], score (and keypoints for poses)"
+        ) from err
 
 
-def read_records(path: Path, n_views: int) -> tuple[list[list[list[Detection]]], list[list[list[Pose]]]]:
+def read_records(
+    path: Path, n_views: int
+) -> tuple[list[list[list[Detection]]], list[list[list[Pose]]]]:
     """[step][view] cups (every non-person detection) and poses of a JSON Lines records file."""
     records = []
     try:
@@ -78,10 +95,14 @@ def read_records(path: Path, n_views: int) -> tuple[list[list[list[Detection]]],
             try:
                 records.append(_record(json.loads(line), f"{path}:{i}"))
             except json.JSONDecodeError as err:
-                raise PerceptionInputError(f"{path}:{i}: not JSON ({err}); expected one record per line") from err
+                raise PerceptionInputError(
+                    f"{path}:{i}: not JSON ({err}); expected one record per line"
+                ) from err
     bad = [r for r in records if not 0 <= r.view < n_views]
     if bad:
-        raise PerceptionInputError(f"{path}: record of view {bad[0].view}; the calibration has {n_views} views")
+        raise PerceptionInputError(
+            f"{path}: record of view {bad[0].view}; the calibration has {n_views} views"
+        )
     steps = 1 + max((r.frame for r in records), default=-1)
     cups: list[list[list[Detection]]] = [[[] for _ in range(n_views)] for _ in range(steps)]
     poses: list[list[list[Pose]]] = [[[] for _ in range(n_views)] for _ in range(steps)]
@@ -101,11 +122,17 @@ def run_user(opt: RunOptions) -> Pipeline:
     cameras, _ = read_calibration(opt.calibration)
     rooms_t, _, places = read_place_map(opt.places)
     if opt.views and len(opt.views) != len(cameras):
-        raise PerceptionInputError(f"{opt.calibration}: {len(cameras)} calibrated views, but {len(opt.views)} "
-                                   "videos given; expected one video or image folder per view, in view order")
+        raise PerceptionInputError(
+            f"{opt.calibration}: {len(cameras)} calibrated views, but {len(opt.views)} "
+            "videos given; expected one video or image folder per view, in view order"
+        )
     if not opt.views and opt.detections is None:
-        raise PerceptionInputError("run: no input; expected videos / image folders or --detections FILE")
-    pipe = Pipeline(name=Path(opt.out).name or "run", stride=1, cameras=cameras, videos=list(opt.views))
+        raise PerceptionInputError(
+            "run: no input; expected videos / image folders or --detections FILE"
+        )
+    pipe = Pipeline(
+        name=Path(opt.out).name or "run", stride=1, cameras=cameras, videos=list(opt.views)
+    )
     if opt.detections is not None:
         start = time.perf_counter()
         pipe.cups, pipe.poses = read_records(opt.detections, len(cameras))

@@ -32,12 +32,16 @@ def _sections(page: str) -> list[str]:
 
 
 def test_demo_writes_videos_kb_and_a_report_with_every_section(demo_out: Path):
-    assert sorted(p.name for p in (demo_out / "videos").iterdir()) == [f"view{v}.mp4" for v in range(4)]
+    assert sorted(p.name for p in (demo_out / "videos").iterdir()) == [
+        f"view{v}.mp4" for v in range(4)
+    ]
     page = (demo_out / "report.html").read_text()
     assert _sections(page) == list(SECTIONS)
     assert page.count("data:image/jpeg;base64,") >= 4 * 5 + 1  # 5 frames per view, the track map
-    assert "<svg" in page and "<iframe" in page
-    assert "Where is c00 now?" in page and "Where does h00 think c00 is?" in page
+    assert "<svg" in page
+    assert "<iframe" in page
+    assert "Where is c00 now?" in page
+    assert "Where does h00 think c00 is?" in page
     kb = json.loads((demo_out / "kb.json").read_text())
     assert kb  # saved by KB.save; loaded back below
 
@@ -55,9 +59,20 @@ def test_saved_kb_loads_and_answers(demo_out: Path):
 
 def test_run_on_the_demo_videos(demo_out: Path, tmp_path: Path, script_runner):
     videos = [str(demo_out / "videos" / f"view{v}.mp4") for v in range(4)]
-    result = script_runner.run(["beliefkb", "run", *videos, "--calibration", str(demo_out / "calibration.json"),
-                                "--places", str(demo_out / "place_map.json"), "--out", str(tmp_path),
-                                "--hide-progress"])
+    result = script_runner.run(
+        [
+            "beliefkb",
+            "run",
+            *videos,
+            "--calibration",
+            str(demo_out / "calibration.json"),
+            "--places",
+            str(demo_out / "place_map.json"),
+            "--out",
+            str(tmp_path),
+            "--hide-progress",
+        ]
+    )
     assert result.returncode == 0, result.stderr
     assert result.stdout.count("? at(") >= 1
     assert _sections((tmp_path / "report.html").read_text()) == list(SECTIONS)
@@ -66,30 +81,66 @@ def test_run_on_the_demo_videos(demo_out: Path, tmp_path: Path, script_runner):
 def test_run_on_a_detections_file(demo_out: Path, tmp_path: Path, script_runner):
     videos = [str(demo_out / "videos" / f"view{v}.mp4") for v in range(4)]
     records = tmp_path / "records.jsonl"
-    detect = script_runner.run(["beliefkb", "perception", "detect", *videos, "-o", str(records), "--hide-progress"])
+    detect = script_runner.run(
+        ["beliefkb", "perception", "detect", *videos, "-o", str(records), "--hide-progress"]
+    )
     assert detect.returncode == 0, detect.stderr
-    result = script_runner.run(["beliefkb", "run", "--detections", str(records), "--calibration",
-                                str(demo_out / "calibration.json"), "--places", str(demo_out / "place_map.json"),
-                                "--out", str(tmp_path / "out"), "--ask", "in(A, R)", "--hide-progress"])
+    result = script_runner.run(
+        [
+            "beliefkb",
+            "run",
+            "--detections",
+            str(records),
+            "--calibration",
+            str(demo_out / "calibration.json"),
+            "--places",
+            str(demo_out / "place_map.json"),
+            "--out",
+            str(tmp_path / "out"),
+            "--ask",
+            "in(A, R)",
+            "--hide-progress",
+        ]
+    )
     assert result.returncode == 0, result.stderr
     page = (tmp_path / "out" / "report.html").read_text()
     assert "No videos were given" in page
     assert "? in(A, R)" in result.stdout
 
 
-def test_run_refuses_a_view_count_that_does_not_match_the_calibration(demo_out: Path, tmp_path: Path,
-                                                                       script_runner):
-    result = script_runner.run(["beliefkb", "run", str(demo_out / "videos" / "view0.mp4"), "--calibration",
-                                str(demo_out / "calibration.json"), "--places", str(demo_out / "place_map.json"),
-                                "--out", str(tmp_path)])
+def test_run_refuses_a_view_count_that_does_not_match_the_calibration(
+    demo_out: Path, tmp_path: Path, script_runner
+):
+    result = script_runner.run(
+        [
+            "beliefkb",
+            "run",
+            str(demo_out / "videos" / "view0.mp4"),
+            "--calibration",
+            str(demo_out / "calibration.json"),
+            "--places",
+            str(demo_out / "place_map.json"),
+            "--out",
+            str(tmp_path),
+        ]
+    )
     assert result.returncode == 2
     assert "4 calibrated views, but 1 videos given" in result.stderr
     assert "Traceback" not in result.stderr
 
 
 def test_demo_with_an_unknown_scene_exits_2_with_one_line(tmp_path: Path, script_runner):
-    result = script_runner.run(["beliefkb", "demo", "--scene", str(tmp_path / "nope.yaml"), "--out",
-                                str(tmp_path), "--hide-progress"])
+    result = script_runner.run(
+        [
+            "beliefkb",
+            "demo",
+            "--scene",
+            str(tmp_path / "nope.yaml"),
+            "--out",
+            str(tmp_path),
+            "--hide-progress",
+        ]
+    )
     assert result.returncode == 2
     assert result.stderr.startswith("beliefkb: error:")
     assert "Traceback" not in result.stderr
