@@ -87,6 +87,24 @@ class FusionConfig:
         within reach, before it becomes held by that agent.
     transition : numpy.ndarray
         (2, 2) state-transition probabilities of E_ST (see :func:`fit_transition_probabilities`).
+    occlusion : bool
+        Occlusion reasoning for "vanishes at a hand": an object is gone only if it is
+        missing in a view where no person's box covers it (for ``clear_after`` frames).
+    occluder_width : float
+        Width of a person's box as a fraction of its height.
+    clear_after : int
+        Missing frames in a clear view before a vanished object can be held.
+    off_surface_held : bool
+        A free object seen off every support surface with a person within ``reach`` is
+        held by that person (needs ``surfaces``).
+    merge_dist : float
+        Two confirmed free objects closer than this (metres) are merged into the
+        older one (0: never); 3D distance, so a carried cup passing over a resting one is not merged.
+    merge_after : int
+        Consecutive frames two seen objects must stay that close before they are merged.
+    reclaim : bool
+        Re-identify a held, unseen object in an unmatched proposal where it was taken from
+        or within ``reach`` of its holder, before starting a new entity.
     """
 
     weights: EnergyWeights = field(default_factory=EnergyWeights)
@@ -106,6 +124,13 @@ class FusionConfig:
     birth_score: float = 0.5
     confirm_hits: int = 3
     transition: np.ndarray = field(default_factory=_default_transition)
+    occlusion: bool = True
+    occluder_width: float = 0.5
+    clear_after: int = 5
+    off_surface_held: bool = True
+    merge_dist: float = 0.1
+    merge_after: int = 10
+    reclaim: bool = True
 
 
 def fit_transition_probabilities(sequences: Iterable[np.ndarray], alpha: float = 1.0) -> np.ndarray:

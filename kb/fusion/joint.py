@@ -52,6 +52,9 @@ class _Entities:
         self.hits = np.zeros(0, dtype=np.int64)  # frames with at least one proposal
         self.alive = np.zeros(0, dtype=bool)
         self.taker = np.zeros(0, dtype=np.int64)  # agent near when it vanished (+1), 0 none
+        self.origin = np.zeros((0, 3))  # where a held object was taken from (NaN: unknown / free)
+        self.clear_miss = np.zeros(0, dtype=np.int64)  # missing frames with a clear (unoccluded) view
+        self.alias = np.zeros(0, dtype=np.int64)  # the entity each was merged into (itself if none)
 
     def __len__(self) -> int:
         return len(self.pos)
@@ -66,6 +69,9 @@ class _Entities:
         self.hits = np.concatenate([self.hits, np.ones(len(pos), dtype=np.int64)])
         self.alive = np.concatenate([self.alive, np.ones(len(pos), dtype=bool)])
         self.taker = np.concatenate([self.taker, np.zeros(len(pos), dtype=np.int64)])
+        self.origin = np.concatenate([self.origin, np.full((len(pos), 3), np.nan)])
+        self.clear_miss = np.concatenate([self.clear_miss, np.zeros(len(pos), dtype=np.int64)])
+        self.alias = np.concatenate([self.alias, first + np.arange(len(pos))])
         return first + np.arange(len(pos))
 
     def prune(self, confirm_hits: int) -> None:
@@ -118,6 +124,7 @@ class JointFusion:
         self._rows: list[tuple[int, np.ndarray, np.ndarray, np.ndarray]] = []
         self._agent_rows: list[tuple[int, np.ndarray, np.ndarray]] = []
         self._assigned: list[np.ndarray] = []
+        self._close: dict[tuple[int, int], int] = {}  # object pairs close in consecutive frames
 
     def step(self, frame: int, views: Sequence[ViewProposals]) -> None:
         """Fuse the proposals of all views at ``frame``."""
@@ -129,7 +136,9 @@ class JointFusion:
         self._assign(frame, agents, 1, kappa_prev)
         seen = self._assign(frame, objects, 0, kappa_prev)
         self._carry(seen)
-        self._take(seen)
+        self._take(seen, self._in_clear_view(agents))
+        if self.cfg.merge_dist > 0:
+            self._merge()
         live = np.flatnonzero(self.objects.alive)
         self._rows.append((frame, live, self.objects.pos[live], self.objects.holder[live]))
         live_a = np.flatnonzero(self.agents.alive)
@@ -155,6 +164,9 @@ class JointFusion:
         pairs, unmatched = resolve_views(cost, batch.view, missed, new, frame=frame)
         ok = np.isfinite(world[unmatched, 0]) & (batch.score[unmatched] >= self.cfg.birth_score)
         unmatched = unmatched[ok]
+        n_matched = len(pairs)
+        if not kind and self.cfg.reclaim:
+            pairs, unmatched = self._reclaim(pairs, unmatched, world, tolerance)
         born = self._births(ents, batch, world, unmatched, tolerance)
         ids = np.concatenate([pairs[:, 0], born])
         props = np.concatenate([pairs[:, 1], unmatched])
@@ -164,6 +176,7 @@ class JointFusion:
         pos = world[props]
         if state is not None and world_held is not None and len(pairs):
             s_pair = state[pairs[:, 0], pairs[:, 1]]
+            s_pair[n_matched:] = 0  # reclaimed: put down, free
             pos[: len(pairs)] = np.where(
                 s_pair[:, None] > 0, world_held[pairs[:, 1]], pos[: len(pairs)]
             )
@@ -177,7 +190,43 @@ class JointFusion:
         np.maximum.at(held_votes, ent, s_pair)
         seen = np.zeros(len(holder), dtype=bool)
         seen[ent] = True
+        picked = seen & (holder == 0) & (held_votes > 0)
+        self.objects.origin[picked] = self.objects.pos[picked]
         holder[seen] = held_votes[seen]
+
+    def _reclaim(
+        self, pairs: np.ndarray, cols: np.ndarray, world: np.ndarray, tolerance: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Unmatched object proposals that re-identify held, unseen objects (put down).
+
+        A proposal within ``tolerance`` of where a held object was taken from (it was only
+        hidden, or put back), or within ``reach`` of its holder (put down nearby), is that
+        object, now free: matched before any birth. Returns the extended pairs and the
+        proposals still unmatched.
+        """
+        objs = self.objects
+        cand = (objs.holder > 0) & objs.alive
+        cand[pairs[:, 0]] = False
+        idx = np.flatnonzero(cand)
+        if len(idx) == 0 or len(cols) == 0:
+            return pairs, cols
+        w = world[cols]
+        d_origin = np.linalg.norm(objs.origin[idx, None, :2] - w[None, :, :2], axis=2)
+        d_origin[~(d_origin <= tolerance[None, cols])] = np.inf
+        hand = self.agents.pos[objs.holder[idx] - 1]
+        d_hand = np.linalg.norm(hand[:, None, :2] - w[None, :, :2], axis=2)
+        d_hand[~(d_hand <= self.cfg.reach)] = np.inf
+        cost = np.minimum(d_origin, d_hand + self.cfg.reach)
+        result = resolve_identities(cost, 0.0, self.cfg.new_entity_cost)
+        if len(result.pairs) == 0:
+            return pairs, cols
+        ent = idx[result.pairs[:, 0]]
+        objs.holder[ent] = 0
+        objs.origin[ent] = np.nan
+        got = np.column_stack([ent, cols[result.pairs[:, 1]]]).astype(pairs.dtype)
+        rest = np.setdiff1d(np.arange(len(cols)), result.pairs[:, 1])
+        log.debug("held objects %s re-identified where put down", ent)
+        return np.concatenate([pairs, got]), cols[rest]
 
     def _births(
         self,
@@ -232,7 +281,81 @@ class JointFusion:
         objs.pos[carried, :2] = hand[carried, :2]
         objs.pos[carried, 2] = self.cfg.hand_z
 
-    def _take(self, seen: np.ndarray) -> None:
+    def _merge(self) -> None:
+        """Two confirmed free objects seen closer than ``merge_dist`` for ``merge_after`` frames are one.
+
+        The younger joins the older, if it is itself new (seen in at most ``merge_after`` +
+        ``confirm_hits`` + 20 frames): a duplicate just born beside an entity, not an object
+        with a history that was put where another one's stale entity rests (a swap).
+
+        The younger dies and its past rows are reported under the older's id
+        (:meth:`result`), so a duplicate born beside an object's own entity (when a nearby
+        detection took the entity's place for a frame) does not split its history.
+        """
+        objs = self.objects
+        live = np.flatnonzero(objs.alive & (objs.holder == 0) & (objs.hits >= self.cfg.confirm_hits))
+        d = np.linalg.norm(objs.pos[live, None, :] - objs.pos[None, live, :], axis=2)
+        i, j = np.nonzero(np.triu(d < self.cfg.merge_dist, k=1))
+        close = {(a, b): self._close.get((a, b), 0) + 1 for a, b in zip(live[i].tolist(), live[j].tolist(), strict=True)}
+        self._close = close
+        for (a, b), n in close.items():
+            young = objs.hits[b] <= self.cfg.merge_after + self.cfg.confirm_hits + 20
+            if n >= self.cfg.merge_after and young and objs.alive[a] and objs.alive[b]:
+                objs.alive[b] = False
+                objs.alias[b] = a
+                objs.hits[a] += objs.hits[b]
+                log.debug("object %d merged into %d", b, a)
+
+    def _roots(self) -> np.ndarray:
+        """(N,) the entity each object's rows are reported under (merges followed to the end)."""
+        root = self.objects.alias.copy()
+        for _ in range(len(root)):
+            nxt = root[root]
+            if np.array_equal(nxt, root):
+                break
+            root = nxt
+        return root
+
+    def _off_surface(self, seen: np.ndarray) -> np.ndarray:
+        """(N,) bool: free objects seen this frame off every support surface, a person within reach.
+
+        A cup does not float: seen where no table, shelf or container is, next to a person,
+        it is in that person's hand (its taker is set to that person).
+        """
+        objs, agents, sf = self.objects, self.agents, self.cfg.surfaces
+        pos = objs.pos
+        on = ((pos[:, None, 0] >= sf[None, :, 0]) & (pos[:, None, 0] <= sf[None, :, 2])
+              & (pos[:, None, 1] >= sf[None, :, 1]) & (pos[:, None, 1] <= sf[None, :, 3])
+              & (np.abs(pos[:, None, 2] - sf[None, :, 4]) < 0.05)).any(axis=1)  # fmt: skip
+        dist = np.linalg.norm(pos[:, None, :2] - agents.pos[None, :, :2], axis=2)
+        dist[:, ~agents.alive] = np.inf
+        near = dist.min(axis=1) <= self.cfg.reach
+        out = seen & ~on & near & (objs.holder == 0) & objs.alive
+        objs.taker[out] = dist[out].argmin(axis=1) + 1
+        return out
+
+    def _in_clear_view(self, agents: ViewBatch) -> np.ndarray:
+        """(N,) bool: each object projects into some view where no person's box covers it.
+
+        A person's box is approximated from its proposal's ground point and height (width
+        ``occluder_width`` x height): an object behind it is hidden, not gone.
+        """
+        pos = self.objects.pos
+        vis = self.rig.visible(pos)  # (V, N)
+        if not self.cfg.occlusion or len(agents) == 0 or len(pos) == 0:
+            return vis.any(axis=0)
+        uvw = self.rig.P[:, :, :3] @ pos.T + self.rig.P[:, :, 3:]  # (V, 3, N)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            uv = uvw[:, :2] / uvw[:, 2:3]  # (V, 2, N)
+        p_uv = uv[agents.view]  # (A, 2, N): each person against the objects in its own view
+        half = (self.cfg.occluder_width / 2 * agents.height)[:, None]
+        cover = ((np.abs(p_uv[:, 0] - agents.uv[:, 0:1]) <= half)
+                 & (p_uv[:, 1] <= agents.uv[:, 1:2]) & (p_uv[:, 1] >= (agents.uv[:, 1] - agents.height)[:, None]))  # fmt: skip
+        hidden = np.zeros_like(vis)
+        np.logical_or.at(hidden, agents.view, cover)
+        return (vis & ~hidden).any(axis=0)
+
+    def _take(self, seen: np.ndarray, clear: np.ndarray) -> None:
         """An object that vanishes where it should be visible, next to an agent, becomes held.
 
         The agent within ``reach`` when the object first goes missing is its taker; if the
@@ -242,6 +365,7 @@ class JointFusion:
         objs, agents = self.objects, self.agents
         taker = objs.taker
         taker[seen | (objs.holder > 0)] = 0
+        objs.clear_miss = np.where(seen | (objs.holder > 0), 0, objs.clear_miss + clear)
         vanished = (objs.holder == 0) & ~seen & (objs.missing == 1) & objs.alive
         if len(agents) and vanished.any():
             vanished &= self.rig.visible(objs.pos).any(axis=0)
@@ -251,9 +375,13 @@ class JointFusion:
             near = dist[np.arange(len(objs)), nearest] <= self.cfg.reach
             taker[vanished & near] = nearest[vanished & near] + 1
         take = (taker > 0) & (objs.missing >= self.cfg.take_after) & (objs.holder == 0)
+        take &= objs.clear_miss >= self.cfg.clear_after
+        if self.cfg.off_surface_held and len(self.cfg.surfaces) and len(agents):
+            take |= self._off_surface(seen)
         if not take.any():
             return
         objs.holder[take] = taker[take]
+        objs.origin[take] = objs.pos[take]
         objs.pos[take, :2] = agents.pos[taker[take] - 1, :2]
         objs.pos[take, 2] = self.cfg.hand_z
         log.debug("objects %s taken by agents %s", np.flatnonzero(take), taker[take] - 1)
@@ -279,6 +407,10 @@ class JointFusion:
             else 0
         )
         confirmed = np.where(kind == 0, hits_o, hits_a) >= self.cfg.confirm_hits
+        root = self._roots()
+        if len(root):
+            assigned[:, 4] = np.where(kind == 0, root[np.minimum(ent, len(root) - 1)], ent)
+        rows = [(f, root[i], p, h) for f, i, p, h in rows]
         return FusionResult(
             frame=np.concatenate(
                 [np.full(len(i), f) for f, i, _, _ in rows] or [np.zeros(0)]
