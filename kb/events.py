@@ -131,8 +131,9 @@ def _agent_events(parsed: ParsedScene, min_frames: int) -> tuple[list[Term], lis
         init.append(Term("in", (agent, parsed.rooms[first])) if first >= 0 else Term("out", (agent,)))
         for (r0, a0, b0), (r1, a1, b1) in zip(runs[:-1], runs[1:], strict=True):
             conf = min(1.0, min(b0 - a0, b1 - a1) / 30.0)
-            if r0 >= 0:
-                events.append((a1, Term("exit", (agent, parsed.rooms[r0])), conf))
+            if r0 >= 0:  # a room switch: the exit one frame before the enter, as in the simulator
+                at = a1 - 1 if r1 >= 0 and a1 - 1 > a0 else a1
+                events.append((at, Term("exit", (agent, parsed.rooms[r0])), conf))
             if r1 >= 0:
                 events.append((a1, Term("enter", (agent, parsed.rooms[r1])), conf))
     return init, events

@@ -163,7 +163,23 @@ class BoxQA:
         centre = np.array([(reg.region[0] + reg.region[2]) / 2, (reg.region[1] + reg.region[3]) / 2, reg.z])
         d = np.where(like, np.linalg.norm(pos - centre, axis=1), np.inf)
         i = int(d.argmin())
-        return (*self._draw(pos[i], frame), self.parse.names[ent[i]])
+        own = self._own_box(int(ent[i]), frame)
+        return (*(own or self._draw(pos[i], frame)), self.parse.names[ent[i]])
+
+    def _own_box(self, entity: int, frame: int) -> tuple[int, tuple] | None:
+        """(view, box) of the detection the fusion assigned to ``entity`` at ``frame`` (the
+        view with the tallest box, the nearest camera), None without one."""
+        asg = self.parse.assigned
+        if len(asg) == 0 or not self.detections:
+            return None
+        hit = asg[(asg[:, 1] == frame) & (asg[:, 2] == 0) & (asg[:, 4] == entity)]
+        best = None
+        for view, _, _, prop, _ in hit.tolist():
+            table = self.detections[view]
+            box = tuple(float(v) for v in table.box[int(np.searchsorted(table.frame, frame)) + prop])
+            if best is None or box[3] > best[1][3]:
+                best = (view, box)
+        return best
 
     def _draw(self, pos: np.ndarray, frame: int) -> tuple[int, tuple | None]:
         """A view that sees ``pos`` and a box there. Views where a detected box has its bottom

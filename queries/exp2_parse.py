@@ -33,6 +33,8 @@ PELVIS = 18
 #: only). 90 frames was tried on the development scenes of dataset seed 0 and did not help
 #: (single-view true belief 0.88 -> 0.89, false belief 0.05 -> 0.00), so it is off.
 NOOP_FRAMES = 0
+#: Re-identify people by appearance before extracting events (see queries/exp2_reid.py).
+REID = True
 #: Appearance vocabulary of the voted attributes: detector label as ``kind``.
 CLASSES = {"colour": COLOURS, "material": MATERIALS, "kind": LABELS}
 
@@ -163,8 +165,11 @@ def _agent_rooms(scene, res, n_ag: int, gap: int = 45) -> np.ndarray:  # type: i
     return room
 
 
-def parse_from_fusion(scene, config: FusionConfig | None = None) -> Parse:  # type: ignore[no-untyped-def]
-    """The system: fuse the scene's detections, extract held-by runs and events."""
+def parse_from_fusion(scene, config: FusionConfig | None = None, reid: bool = REID) -> Parse:  # type: ignore[no-untyped-def]
+    """The system: fuse the scene's detections, extract held-by runs and events.
+
+    ``reid``: relabel the fusion's agents by person identity first
+    (:func:`queries.exp2_reid.reidentify_agents`)."""
     from queries.fusion_sim import scene_batches, surfaces_of
 
     cfg = replace(config or FusionConfig(), surfaces=surfaces_of(scene.world))
@@ -172,6 +177,10 @@ def parse_from_fusion(scene, config: FusionConfig | None = None) -> Parse:  # ty
     for t, (objects, agents) in enumerate(scene_batches(scene)):
         fusion.step_batch(t, objects, agents)
     res = fusion.result()
+    if reid:
+        from queries.exp2_reid import reidentify_agents
+
+        res = reidentify_agents(res, scene.poses, scene.n_frames)
     n_ent = int(res.entity.max()) + 1 if len(res.entity) else 0
     votes = _vote(scene, res.assigned, n_ent)
     names = tuple(f"o{e}" if e in votes else "" for e in range(n_ent))
