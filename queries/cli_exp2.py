@@ -89,7 +89,8 @@ def bench_exp2(dataset, single_dataset, seed, scenes, frames, n_multi, n_single,
 @click.option("--person", required=True, help="VIEW:FRAME:x,y,w,h of the person.")
 @click.option("--at", "t_q", type=int, required=True, help="Query frame t_q.")
 @click.option("--truth", is_flag=True, help="Ground-truth tracks instead of the detections.")
-def ask_box(script, seed, views, obj, person, t_q, truth):  # type: ignore[no-untyped-def]
+@click.option("--draw", type=click.Path(dir_okay=False), help="PNG of the query (object, person, answer).")
+def ask_box(script, seed, views, obj, person, t_q, truth, draw):  # type: ignore[no-untyped-def]
     """Where does PERSON think OBJECT is at frame --at? (the paper's multi-view box query)
 
     \b
@@ -112,7 +113,16 @@ def ask_box(script, seed, views, obj, person, t_q, truth):  # type: ignore[no-un
     if max(k_o, k_h) >= views:
         raise PerceptionInputError(f"views {k_o}, {k_h}: expected 0..{views - 1}")
     parse = parse_from_truth(scene) if truth else parse_from_fusion(scene)
-    ans = BoxQA(scene.world, parse, scene.objects, scene.poses).multi_view([(k_o, t_o, b_o, k_h, t_h, b_h, t_q)])[0]
+    query = (k_o, t_o, b_o, k_h, t_h, b_h, t_q)
+    ans = BoxQA(scene.world, parse, scene.objects, scene.poses).multi_view([query])[0]
+    if draw:
+        import cv2
+
+        from perception.sim.formats.fileio import atomic_write_bytes
+        from queries.exp2_draw import draw_query
+
+        ok, png = cv2.imencode(".png", draw_query(scene, query, ans))
+        atomic_write_bytes(draw, png.tobytes())
     click.echo(json.dumps({"view": ans.view, "box": ans.box, "place": ans.place, "object": ans.obj,
                            "person": ans.agent, "why": ans.why}))  # fmt: skip
 
