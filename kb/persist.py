@@ -1,4 +1,4 @@
-"""Saving and loading: atomic writes, and the versioned JSON file of a built KB.
+"""Saving and loading: the versioned JSON file of a built KB (atomic writes via perception.fileio).
 
 A KB file holds the scenario (as data), the text of its extra rule files and the temporal
 graph (``networkx`` node-link data), so it can be queried later without the original files.
@@ -7,8 +7,6 @@ graph (``networkx`` node-link data), so it can be queried later without the orig
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
@@ -16,6 +14,7 @@ import networkx as nx
 
 from kb.errors import ScenarioError
 from kb.model import Event, ObjectSpec, PlaceSpec, Scenario, ScenarioQuery
+from perception.fileio import atomic_write_text
 
 __all__ = ["FORMAT", "VERSION", "read_kb_file", "scenario_from_dict", "scenario_to_dict",
            "write_atomic", "write_kb_file"]
@@ -23,17 +22,7 @@ __all__ = ["FORMAT", "VERSION", "read_kb_file", "scenario_from_dict", "scenario_
 FORMAT, VERSION = "beliefkb-kb", 1
 
 
-def write_atomic(path: str | Path, text: str) -> None:
-    """Write ``text`` to ``path`` so that readers see the old file or the new one, never half."""
-    path = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent if str(path.parent) else ".")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as handle:
-            handle.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+write_atomic = atomic_write_text
 
 
 def scenario_to_dict(sc: Scenario) -> dict[str, Any]:

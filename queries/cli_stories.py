@@ -9,14 +9,13 @@ from __future__ import annotations
 
 import json
 import logging
-import os
 import sys
-import tempfile
 import time
 from collections.abc import Iterable, Sequence
 
 import click
 
+from perception.fileio import atomic_write_text
 from queries.stories.answer import (
     StoryAnswer,
     answer_parallel,
@@ -69,11 +68,7 @@ def _write(lines: Iterable[str], output_file: str | None) -> None:
     if output_file is None:
         click.echo(text, nl=False)
         return
-    folder = os.path.dirname(os.path.abspath(output_file))
-    with tempfile.NamedTemporaryFile("w", dir=folder, delete=False, encoding="utf-8",
-                                     suffix=".tmp") as handle:
-        handle.write(text)
-    os.replace(handle.name, output_file)
+    atomic_write_text(output_file, text)
 
 
 def _report(answers: Sequence[StoryAnswer], keys: Sequence[str], seconds: float) -> None:

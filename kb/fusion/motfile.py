@@ -9,13 +9,13 @@ from __future__ import annotations
 
 import logging
 import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from kb.errors import PerceptionInputError
+from perception.fileio import atomic_write_text
 
 log = logging.getLogger(__name__)
 
@@ -107,13 +107,4 @@ def write_mot(path: str | os.PathLike[str], boxes: MotBoxes) -> None:
         f"{boxes.score[i]:.4g},-1,-1,-1\n"
         for i, b in zip(order, boxes.box[order], strict=True)
     ]
-    fd, tmp = tempfile.mkstemp(
-        dir=path.parent if str(path.parent) else ".", prefix=f".{path.name}."
-    )
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as handle:
-            handle.writelines(lines)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    atomic_write_text(path, "".join(lines))

@@ -10,13 +10,12 @@ from __future__ import annotations
 
 import json
 import logging
-import os
-import tempfile
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TypeVar
 
+from perception.fileio import atomic_open
 from perception.onnx.backends import (
     AttributeClassifier,
     ObjectDetector,
@@ -120,14 +119,8 @@ def write_jsonl(path: str | Path, records: Iterable[Detection | Pose]) -> int:
     """Write records as JSON Lines atomically; return the number written."""
     path = Path(path)
     count = 0
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as handle:
-            for record in records:
-                handle.write(json.dumps(record_to_json(record), sort_keys=True) + "\n")
-                count += 1
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    with atomic_open(path) as handle:
+        for record in records:
+            handle.write(json.dumps(record_to_json(record), sort_keys=True) + "\n")
+            count += 1
     return count
