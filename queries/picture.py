@@ -71,7 +71,7 @@ def timeline_html(g: nx.MultiDiGraph, events: list[tuple[int, str]]) -> str:
                  for a, r in sorted(rows.items()) if a != "reality"]
         parts.append(f"<h2>{html.escape(obj)}</h2><table><tr><th>t</th>{head}</tr>{''.join(body)}</table>")
     items = "".join(f"<li>step {t}: <code>{html.escape(e)}</code></li>" for t, e in events)
-    parts.append(f"<h2>Events</h2><ol>{items}</ol>")
+    parts.append(f"<h2>Events</h2><ul>{items}</ul>")
     style = ("body{font-family:sans-serif;margin:2em}table{border-collapse:collapse;margin-bottom:1em}"
              "td,th{border:1px solid #999;padding:2px 6px;font-size:12px;text-align:center}"
              "th{background:#eee}")
