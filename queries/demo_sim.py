@@ -93,8 +93,9 @@ def _token_text(tok) -> str | None:  # type: ignore[no-untyped-def]
     return f"held by {tok[1]}" if tok[0] == "held" else f"at {tok[1]}"
 
 
-def truth_scenario(scene) -> Scenario:  # type: ignore[no-untyped-def]
-    """The scene's true initial state and events (``reach`` left out) as a rule-base scenario.
+def truth_scenario(scene, last: int) -> Scenario:  # type: ignore[no-untyped-def]
+    """The scene's true initial state and events up to frame ``last`` (``reach`` left out) as a
+    rule-base scenario.
 
     Asked beside the pipeline's scenario, it separates reasoning errors from perception errors.
     """
@@ -107,7 +108,7 @@ def truth_scenario(scene) -> Scenario:  # type: ignore[no-untyped-def]
         h = int(tl.held_by[0, o])
         init.append(Term("held", (obj.name, w.agents[h].name)) if h >= 0
                     else Term("at", (obj.name, w.places[int(tl.place_of[0, o])].name)))  # fmt: skip
-    true = [e for e in scene.events if e.name != "reach"]
+    true = [e for e in scene.events if e.name != "reach" and e.frame <= last]
     events = tuple(Event(i, Term(e.name, e.args), f"frame {e.frame}") for i, e in enumerate(true))
     specs, _ = scenario_places(w.places)
     objects = {o.name: ObjectSpec(appearance={k: o.attr(k) for k in ("colour", "material")})
@@ -123,7 +124,7 @@ def _ask_truth(pipe: Pipeline, scene, obj: str, believer: str, o: int, last: int
     from queries.engine import KB
 
     start = time.perf_counter()
-    kb = KB.from_scenario(truth_scenario(scene))
+    kb = KB.from_scenario(truth_scenario(scene, last))
     pipe.timings.reasoning += time.perf_counter() - start
     where = _token_text(true_token(scene.timeline, o, last))
     thinks = _token_text(scene.beliefs.location(believer, obj, last))

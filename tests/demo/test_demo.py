@@ -144,3 +144,15 @@ def test_demo_with_an_unknown_scene_exits_2_with_one_line(tmp_path: Path, script
     assert result.returncode == 2
     assert result.stderr.startswith("beliefkb: error:")
     assert "Traceback" not in result.stderr
+
+
+def test_true_events_questions_agree_with_the_simulators_belief_model(demo_out: Path):
+    # The [true events] KB is the rule base on the simulator's own event list (frames <= the
+    # last processed one); the simulator's belief model is independent code (perception/sim).
+    page = (demo_out / "report.html").read_text()
+    answers = page.split('<section id="answers">')[1].split("</section>")[0]
+    blocks = answers.split("<h3>")[1:]
+    truth_blocks = [b for b in blocks if b.startswith("[true events]")]
+    assert len(truth_blocks) == 2
+    for block in truth_blocks:
+        assert "class='ok'>correct" in block, block
