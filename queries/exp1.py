@@ -146,6 +146,14 @@ class _Index:
         self.score = np.array([scores[v][r] for v, r in zip(self.view, rows_arr, strict=True)], np.float64)
         self.res = res
         self.rig = CameraRig(scene.world.cameras)
+        self.tables = scene.objects
+        self.snap = True
+
+    def raw_boxes(self, view: int, frame: int) -> np.ndarray:
+        """(M, 4) every detection box of ``view`` at ``frame`` (assigned or not)."""
+        table = self.tables[view]
+        lo, hi = np.searchsorted(table.frame, [frame, frame + 1])
+        return np.asarray(table.box[lo:hi], np.float64)
 
     def at(self, frame: int) -> slice:
         lo, hi = np.searchsorted(self.frame, [frame, frame + 1])
@@ -214,7 +222,14 @@ def _answer_one(ix: _Index, entity: int, t_q: int) -> tuple[int, np.ndarray]:
     if not np.isfinite(uv[0]):
         return -1, np.zeros(4)
     w, h = box[2], box[3]
-    return view, np.array([uv[0] - w / 2, uv[1] - h, w, h])
+    guess = np.array([uv[0] - w / 2, uv[1] - h, w, h])
+    if ix.snap:
+        cand = ix.raw_boxes(view, t_q)
+        if len(cand):
+            d = np.linalg.norm(_centre(cand) - _centre(guess), axis=1)
+            if d.min() <= 0.5 * h:
+                return view, cand[int(d.argmin())]
+    return view, guess
 
 
 def answer_queries(scene, res: FusionResult, q: Queries) -> tuple[np.ndarray, np.ndarray]:  # type: ignore[no-untyped-def]
