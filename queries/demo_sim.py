@@ -134,10 +134,25 @@ def _ask_truth(pipe: Pipeline, scene, obj: str, believer: str, o: int, last: int
     )
 
 
+def _questions(pipe: Pipeline, scene) -> None:  # type: ignore[no-untyped-def]
+    """The figure's two questions (about c00 and the first agent) on the pipeline and the truth."""
+    from perception.sim.beliefs import true_token
+
+    last = (len(pipe.cups) - 1) * pipe.stride
+    objects = [o.name for o in scene.world.objects]
+    obj = "c00" if "c00" in objects else objects[0]
+    believer = scene.world.agents[0].name
+    o = objects.index(obj)
+    where = _token_text(true_token(scene.timeline, o, last))
+    thinks = _token_text(scene.beliefs.location(believer, obj, last))
+    ask_where(pipe, f"Where is {obj} now?", obj, None, where)
+    ask_where(pipe, f"Where does {believer} think {obj} is?", obj, believer, thinks)
+    _ask_truth(pipe, scene, obj, believer, o, last)
+
+
 def run_demo(opt: DemoOptions) -> Pipeline:
     """The whole demo; returns the :class:`Pipeline` (the report is written to ``opt.out``)."""
     from perception.sim.api import build_scene
-    from perception.sim.beliefs import true_token
     from perception.sim.formats.worldmap import write_calibration, write_place_map
     from queries.report import write_report
 
@@ -152,35 +167,16 @@ def run_demo(opt: DemoOptions) -> Pipeline:
     pipe.timings.render = time.perf_counter() - start
     read_and_detect(pipe, opt.hide_progress)
     place_specs, regions = scenario_places(scene.world.places)
-    fuse(
-        pipe,
-        np.array([[*r.region, r.z] for r in scene.world.places]).reshape(-1, 5),
-        opt.hide_progress,
-    )
+    surfaces = np.array([[*r.region, r.z] for r in scene.world.places]).reshape(-1, 5)
+    fuse(pipe, surfaces, opt.hide_progress)
     default_names(pipe)
     _truth_names(pipe, scene)
     rooms = [(r.name, r.x0, r.y0, r.x1, r.y1) for r in scene.world.rooms]
     reason(pipe, scene.name, rooms, place_specs, regions)
-    last = (len(pipe.cups) - 1) * opt.stride
-    objects = [o.name for o in scene.world.objects]
-    obj = "c00" if "c00" in objects else objects[0]
-    believer = scene.world.agents[0].name
-    o = objects.index(obj)
-    ask_where(
-        pipe, f"Where is {obj} now?", obj, None, _token_text(true_token(scene.timeline, o, last))
-    )
-    ask_where(
-        pipe,
-        f"Where does {believer} think {obj} is?",
-        obj,
-        believer,
-        _token_text(scene.beliefs.location(believer, obj, last)),
-    )
-    _ask_truth(pipe, scene, obj, believer, o, last)
+    _questions(pipe, scene)
     start = time.perf_counter()
     pipe.kb.save(opt.out / "kb.json")
-    write_report(
-        pipe, opt.out / "report.html", rooms, truth_events=[(e.frame, e.term) for e in scene.events]
-    )
+    truth_events = [(e.frame, e.term) for e in scene.events]
+    write_report(pipe, opt.out / "report.html", rooms, truth_events=truth_events)
     pipe.timings.report = time.perf_counter() - start
     return pipe
