@@ -176,9 +176,11 @@ def _print_table(tab: dict, seeds: list[int]) -> None:
               help="params.json from `beliefkb fit` (default: built-in parameters).")  # fmt: skip
 @click.option("--bin-by", type=click.Choice(["scene", "between"]), default="scene", show_default=True,
               help="scene: grasps of the object in the whole scene; between: grasps between t and t_q.")  # fmt: skip
+@click.option("--mot", is_flag=True, help="Also MOTA / IDF1 per view and global (needs TrackEval).")
 @click.option("--json", "json_path", type=click.Path(dir_okay=False), help="Write the table here.")
 def bench_exp1_command(dataset: str | None, seed: int | None, scenes: int, frames: int, hide_progress: bool,
-                       n_queries: int, params: str | None, bin_by: str, json_path: str | None) -> None:  # fmt: skip
+                       n_queries: int, params: str | None, bin_by: str, mot: bool,
+                       json_path: str | None) -> None:  # fmt: skip
     """Experiment 1 (Table I): cross-view localisation queries, joint parsing vs without humans.
 
     Samples --queries queries q = (k, t, b, t_q) from the ground-truth tracks, answers each
@@ -199,15 +201,24 @@ def bench_exp1_command(dataset: str | None, seed: int | None, scenes: int, frame
     log.info("exp1 on %s, %d queries, params %s", where, n_queries, params or "built-in")
     seeds: list[int] = []
     with _Progress(spec.scenes, "exp1", hide_progress) as bar:
-        parts = run_set(iter_scenes(spec), spec.scenes, n_queries, config,
+        parts = run_set(iter_scenes(spec), spec.scenes, n_queries, config, mot=mot,
                         on_scene=lambda s, _p: (seeds.append(s.seed), bar.update()))  # fmt: skip
     tab = table(parts, bin_by)
     per_scene = {str(s): table([p], bin_by) for s, p in zip(seeds, parts, strict=True)}
+    for s, p in zip(seeds, parts, strict=True):
+        for key in ("mot_joint", "mot_without_humans"):
+            if key in p:
+                per_scene[str(s)][key] = p[key]
     if json_path:
         _write_json(json_path, {"joint": tab["joint"], "without_humans": tab["without_humans"],
                                 "queries": tab["queries"], "counts": tab["counts"], "bin_by": bin_by,
                                 "scenes": seeds, "per_scene": per_scene, "params": params})  # fmt: skip
     _print_table(tab, seeds)
+    for s, p in zip(seeds, parts, strict=True):
+        if "mot_joint" in p:
+            cells = ", ".join(f"{m} {p['mot_' + m]['global']['MOTA']:.3f} / {p['mot_' + m]['global']['IDF1']:.3f}"
+                              for m in ("joint", "without_humans"))  # fmt: skip
+            click.echo(f"scene {s} global MOTA / IDF1: {cells}")
 
 
 @click.command("fit")

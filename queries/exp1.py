@@ -258,14 +258,19 @@ def score(scene, q: Queries, views: np.ndarray, boxes: np.ndarray) -> np.ndarray
 
 
 def run_scene(scene, n: int, config: FusionConfig, seed: int,  # type: ignore[no-untyped-def]
-              joint_only: bool = False) -> dict[str, np.ndarray]:  # fmt: skip
-    """Sample ``n`` queries of one scene and score joint parsing and the ablation without humans."""
+              joint_only: bool = False, mot: bool = False) -> dict:  # fmt: skip
+    """Sample ``n`` queries of one scene and score joint parsing and the ablation without humans.
+
+    With ``mot``, also ``"mot_<model>"``: :func:`mot_metrics` of each model's parse graph.
+    """
     q = sample_queries(scene, n, np.random.default_rng(seed))
     out = {"between": q.interactions, "scene": q.scene_interactions}
     models = (("joint", True),) if joint_only else (("joint", True), ("without_humans", False))
     for name, humans in models:
         res = fuse_scene(scene, config, humans)
         out[name] = score(scene, q, *answer_queries(scene, res, q))
+        if mot:
+            out[f"mot_{name}"] = mot_metrics(scene, res)
     return out
 
 
@@ -309,12 +314,69 @@ def dataset_spec(path: str):  # type: ignore[no-untyped-def]
 
 
 def run_set(scenes, n_scenes: int, n_queries: int, config: FusionConfig,  # type: ignore[no-untyped-def]
-            on_scene=None, joint_only: bool = False) -> list[dict[str, np.ndarray]]:  # fmt: skip
+            on_scene=None, joint_only: bool = False, mot: bool = False) -> list[dict]:  # fmt: skip
     """Score ``n_queries`` queries spread evenly over ``n_scenes`` scenes (an iterable); one part each."""
     parts = []
     for i, scene in enumerate(scenes):
         n = n_queries // n_scenes + (1 if i < n_queries % n_scenes else 0)
-        parts.append(run_scene(scene, n, config, seed=scene.seed, joint_only=joint_only))
+        parts.append(run_scene(scene, n, config, seed=scene.seed, joint_only=joint_only, mot=mot))
         if on_scene is not None:
             on_scene(scene, parts[-1])
     return parts
+
+
+def _trackeval_sequence(gt: np.ndarray, tr: np.ndarray) -> dict:
+    """TrackEval's per-sequence dict from (K, 6) rows ``frame, id, x, y, w, h`` (IoU similarity)."""
+    from perception.sim.calibrate import iou
+
+    n_frames = int(max(gt[:, 0].max(initial=-1), tr[:, 0].max(initial=-1))) + 1
+    gid = {v: i for i, v in enumerate(np.unique(gt[:, 1]).tolist())}
+    tid = {v: i for i, v in enumerate(np.unique(tr[:, 1]).tolist())}
+    data: dict = {"num_timesteps": n_frames, "num_gt_ids": len(gid), "num_tracker_ids": len(tid),
+                  "num_gt_dets": len(gt), "num_tracker_dets": len(tr),
+                  "gt_ids": [], "tracker_ids": [], "similarity_scores": []}  # fmt: skip
+    gb = np.searchsorted(gt[:, 0], np.arange(n_frames + 1))
+    tb = np.searchsorted(tr[:, 0], np.arange(n_frames + 1))
+    for f in range(n_frames):
+        g, r = gt[gb[f] : gb[f + 1]], tr[tb[f] : tb[f + 1]]
+        data["gt_ids"].append(np.array([gid[v] for v in g[:, 1].tolist()], dtype=int))
+        data["tracker_ids"].append(np.array([tid[v] for v in r[:, 1].tolist()], dtype=int))
+        data["similarity_scores"].append(iou(g[:, None, 2:6], r[None, :, 2:6]).reshape(len(g), len(r)))
+    return data
+
+
+def mot_metrics(scene, res: FusionResult) -> dict[str, dict[str, float]]:  # type: ignore[no-untyped-def]
+    """MOTA and IDF1 (TrackEval, IoU 0.5) of the objects per view and for global identities.
+
+    Ground truth of view ``v``: every object box with ``obj_reason == VISIBLE``; tracks: the
+    detections the fusion assigned to confirmed joint entities, with the entity as id.
+    "global" concatenates the views (frame ``v * T + t``), so one id must hold across views.
+    Raises :class:`kb.errors.BeliefKBError` when TrackEval is not installed.
+    """
+    import contextlib
+    import io
+
+    from kb.errors import BeliefKBError
+
+    try:
+        with contextlib.redirect_stdout(io.StringIO()):
+            from trackeval.metrics import CLEAR, Identity
+    except ImportError as err:
+        raise BeliefKBError("mot metrics: TrackEval is not installed; `pip install --no-deps trackeval`") from err
+    ix, T = _Index(scene, res), scene.n_frames
+    gts, trs = [], []
+    for v, vt in enumerate(scene.truths):
+        t, o = np.nonzero(vt.obj_reason == VISIBLE)
+        gts.append(np.column_stack([t + v * T, o, vt.obj_box[t, o]]).astype(np.float64))
+        m = ix.view == v
+        trs.append(np.column_stack([ix.frame[m] + v * T, ix.entity[m], ix.box[m]]).astype(np.float64))
+    out: dict[str, dict[str, float]] = {}
+    for name, g, r in [*((str(v), gts[v], trs[v]) for v in range(len(gts))),
+                       ("global", np.concatenate(gts), np.concatenate(trs))]:  # fmt: skip
+        g, r = g[np.argsort(g[:, 0], kind="stable")], r[np.argsort(r[:, 0], kind="stable")]
+        with contextlib.redirect_stdout(io.StringIO()):
+            data = _trackeval_sequence(g, r)
+            clear = CLEAR({"PRINT_CONFIG": False}).eval_sequence(data)
+            ident = Identity({"PRINT_CONFIG": False}).eval_sequence(data)
+        out[name] = {"MOTA": float(clear["MOTA"]), "IDF1": float(ident["IDF1"]), "IDSW": int(clear["IDSW"])}
+    return out

@@ -85,3 +85,19 @@ def test_cli_needs_exactly_one_source() -> None:
     from queries.cli import main
 
     assert main(["bench", "exp1"]) == 2
+
+
+def test_mot_metrics_perfect_tracks_and_keys(scene) -> None:  # type: ignore[no-untyped-def]
+    pytest.importorskip("trackeval")
+    from trackeval.metrics import CLEAR, Identity
+
+    vt = scene.truths[0]
+    t, o = np.nonzero(vt.obj_reason == exp1.VISIBLE)
+    gt = np.column_stack([t, o, vt.obj_box[t, o]]).astype(np.float64)
+    data = exp1._trackeval_sequence(gt, gt.copy())
+    assert CLEAR({"PRINT_CONFIG": False}).eval_sequence(data)["MOTA"] == pytest.approx(1.0)
+    assert Identity({"PRINT_CONFIG": False}).eval_sequence(data)["IDF1"] == pytest.approx(1.0)
+    res = exp1.fuse_scene(scene, FusionConfig())
+    out = exp1.mot_metrics(scene, res)
+    assert set(out) == {"0", "1", "2", "3", "global"}
+    assert 0.5 < out["global"]["IDF1"] <= 1.0 and out["global"]["MOTA"] <= 1.0
