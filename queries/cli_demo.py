@@ -149,6 +149,19 @@ def demo(
     metavar="QUERY",
     help="Query to answer in the report (default: at(O, P) for every object); repeatable.",
 )
+@click.option(
+    "--sync",
+    type=click.Choice(["index", "timestamp"]),
+    default="index",
+    show_default=True,
+    help="Synchronise the views by frame index or by timestamps (docs/perception.md).",
+)
+@click.option(
+    "--strict", is_flag=True, help="Refuse views of different lengths instead of truncating."
+)
+@click.option(
+    "--fps", type=float, default=30.0, show_default=True, help="Frame rate of image folders."
+)
 @click.option("--out", "out", default="run-out", show_default=True, type=click.Path(path_type=Path))
 @click.option("--hide-progress", is_flag=True, help="No progress bars.")
 def run(
@@ -158,6 +171,9 @@ def run(
     detections: Path | None,
     rules: tuple[Path, ...],
     queries: tuple[str, ...],
+    sync: str,
+    strict: bool,
+    fps: float,
     out: Path,
     hide_progress: bool,
 ) -> None:
@@ -180,6 +196,9 @@ def run(
         detections=detections,
         rules=rules,
         queries=queries,
+        sync=sync,
+        strict=strict,
+        fps=fps,
         hide_progress=hide_progress,
     )
     pipe = _guarded("run", run_user, opt)

@@ -87,6 +87,7 @@ class Pipeline:
     videos: list[Path]
     cups: list[list[list[Detection]]] = field(default_factory=list)  # [step][view] -> cups
     poses: list[list[list[Pose]]] = field(default_factory=list)  # [step][view] -> poses
+    frame_index: list[list[int]] = field(default_factory=list)  # [step][view] -> frame in its video
     sync: str = ""
     fusion: FusionResult | None = None
     object_names: dict[int, str] = field(default_factory=dict)  # entity -> name
@@ -102,15 +103,23 @@ class Pipeline:
     notes: list[str] = field(default_factory=list)
 
 
-def read_and_detect(pipe: Pipeline, hide: bool, background_frames: int = 25) -> None:
-    """Read the videos (synchronised by index) and run the built-in detector on each frame."""
+def read_and_detect(
+    pipe: Pipeline,
+    hide: bool,
+    background_frames: int = 25,
+    by: str = "index",
+    policy: str = "truncate",
+    fps: float = 30.0,
+) -> None:
+    """Read the views (synchronised ``by`` index or timestamp, :func:`perception.readers.synchronise`)
+    and run the built-in detector on each frame; ``fps`` is the rate of image folders."""
     from perception.detect.run import detectors_for_views
     from perception.readers import open_view, synchronise
 
     start = time.perf_counter()
-    sources = [open_view(p, v) for v, p in enumerate(pipe.videos)]
+    sources = [open_view(p, v, fps) for v, p in enumerate(pipe.videos)]
     detectors = detectors_for_views(sources, samples=background_frames)
-    report, steps = synchronise(sources)
+    report, steps = synchronise(sources, by=by, policy=policy)
     pipe.sync = report.describe()
     pipe.timings.read += time.perf_counter() - start
     it = iter(steps)
@@ -123,6 +132,7 @@ def read_and_detect(pipe: Pipeline, hide: bool, background_frames: int = 25) -> 
         if frames is None:
             break
         cups_v, poses_v = [], []
+        pipe.frame_index.append([f.index for f in frames])
         for frame in frames:
             found = detectors[frame.view].detect(frame.image, frame.view, frame.index)
             cups_v.append([d for d in found.detections if d.label == "cup"])

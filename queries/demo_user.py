@@ -49,6 +49,9 @@ class RunOptions:
     detections: Path | None = None
     rules: tuple[Path, ...] = ()
     queries: tuple[str, ...] = ()
+    sync: str = "index"
+    strict: bool = False
+    fps: float = 30.0
     hide_progress: bool = False
 
 
@@ -139,7 +142,8 @@ def run_user(opt: RunOptions) -> Pipeline:
         pipe.timings.read = time.perf_counter() - start
         pipe.sync = f"{len(pipe.cups)} steps read from {opt.detections}"
     else:
-        read_and_detect(pipe, opt.hide_progress)
+        policy = "strict" if opt.strict else "truncate"
+        read_and_detect(pipe, opt.hide_progress, by=opt.sync, policy=policy, fps=opt.fps)
     if not pipe.cups:
         raise PerceptionInputError("run: the input has no frames; expected at least one")
     place_specs, regions = scenario_places(places)

@@ -109,7 +109,7 @@ def frames_section(pipe: Any) -> str:
         cap = cv2.VideoCapture(str(path))
         cells = []
         for s in steps:
-            cap.set(cv2.CAP_PROP_POS_FRAMES, s)
+            cap.set(cv2.CAP_PROP_POS_FRAMES, pipe.frame_index[s][v] if pipe.frame_index else s)
             ok, img = cap.read()
             if ok:
                 cells.append(

@@ -156,3 +156,52 @@ def test_true_events_questions_agree_with_the_simulators_belief_model(demo_out: 
     assert len(truth_blocks) == 2
     for block in truth_blocks:
         assert "class='ok'>correct" in block, block
+
+
+def test_run_with_timestamp_sync_on_image_folders_of_different_lengths(
+    demo_out: Path, tmp_path: Path, script_runner
+):
+    import cv2
+
+    folders = []
+    for v in range(4):
+        cap = cv2.VideoCapture(str(demo_out / "videos" / f"view{v}.mp4"))
+        folder = tmp_path / f"view{v}"
+        folder.mkdir()
+        for i in range(20 + 4 * v):  # 20, 24, 28, 32 frames
+            ok, image = cap.read()
+            assert ok
+            cv2.imwrite(str(folder / f"frame_{i}.png"), image)
+        cap.release()
+        folders.append(str(folder))
+    common = [
+        "--calibration",
+        str(demo_out / "calibration.json"),
+        "--places",
+        str(demo_out / "place_map.json"),
+        "--hide-progress",
+        "--ask",
+        "in(A, R)",
+    ]
+    result = script_runner.run(
+        [
+            "beliefkb",
+            "run",
+            *folders,
+            *common,
+            "--sync",
+            "timestamp",
+            "--fps",
+            "7.5",
+            "--out",
+            str(tmp_path / "out"),
+        ]
+    )
+    assert result.returncode == 0, result.stderr
+    page = (tmp_path / "out" / "report.html").read_text()
+    assert "synchronised by timestamp (truncate): 20 steps" in page
+    strict = script_runner.run(
+        ["beliefkb", "run", *folders, *common, "--strict", "--out", str(tmp_path / "s")]
+    )
+    assert strict.returncode == 2
+    assert "different frame counts" in strict.stderr
