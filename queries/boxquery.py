@@ -35,7 +35,9 @@ CUP_HEIGHT = 0.12  # metres, for boxes drawn from a projected position
 GATE_PX = 40.0  # locating a query box: farthest projected entity accepted, pixels
 HIP_Z = 0.9  # metres, height of the point matched to a person's box centre
 SNAP_PX = 12.0
-MATCH_IOU = 0.3  # a query box and a detection of the same thing  # snapping an answer to a detected box, pixels
+MATCH_IOU = 0.3  # a query box and a detection of the same thing
+#: Step 2 fallback: without a belief about the located entity, ask about its predecessors.
+PREDECESSORS = True  # snapping an answer to a detected box, pixels
 
 
 @dataclass(frozen=True, slots=True)
@@ -68,6 +70,7 @@ class BoxQA:
         and so to the entity the fusion gave it (``parse.assigned``); answers snap to the
         detected box nearest their projection. Empty: projection only."""
         self.world = world
+        self.predecessors = PREDECESSORS
         self.detections = tuple(detections)
         self.poses = tuple(poses)
         self.parse = parse
@@ -218,7 +221,10 @@ class BoxQA:
         located = [(self.locate_object(k_o, t_o, b_o), self.locate_agent(k_h, t_h, b_h), t_q)
                    for k_o, t_o, b_o, k_h, t_h, b_h, t_q in queries]  # fmt: skip
         asks = [(a, o, t) for o, a, t in located if o and a]
-        read = iter(self.beliefs(asks))
+        places = self.beliefs(asks)
+        if self.predecessors:
+            places = self._via_predecessors(asks, places)
+        read = iter(places)
         out = []
         for o, a, t_q in located:
             if not (o and a):
@@ -231,6 +237,45 @@ class BoxQA:
             view, box, got = self.answer_box(o, place, t_q)
             out.append(BoxAnswer(view, box, place, got, a, f"{a} believes {o} at {place}; answer {got}"))
         return out
+
+    def _predecessor(self, obj: str) -> str | None:
+        """The look-alike entity that was last seen nearest where ``obj`` was born, before
+        its birth: the same physical object under an earlier identity (a track broken by a
+        carry or an occlusion). None if no look-alike was live before."""
+        names = self.parse.names
+        e = names.index(obj)
+        rows = np.flatnonzero(self.parse.entity == e)
+        born = int(self.parse.frame[rows].min())
+        start = self.parse.position[rows[np.argmin(self.parse.frame[rows])]]
+        attrs = self.parse.attrs[obj]
+        best = None
+        for x, name in enumerate(names):
+            if not name or x == e or self.parse.attrs[name] != attrs:
+                continue
+            sel = np.flatnonzero((self.parse.entity == x) & (self.parse.frame <= born))
+            if len(sel) == 0:
+                continue
+            last = sel[np.argmax(self.parse.frame[sel])]
+            d = float(np.linalg.norm(self.parse.position[last, :2] - start[:2]))
+            if best is None or d < best[0]:
+                best = (d, name)
+        return None if best is None else best[1]
+
+    def _via_predecessors(self, asks: list[tuple[str, str, int]], places: list[str | None]) -> list[str | None]:
+        """For asks without a belief, follow the object's predecessor chain (up to 3 links)."""
+        places = list(places)
+        current = {i: o for i, ((_, o, _), p) in enumerate(zip(asks, places, strict=True)) if p is None}
+        for _ in range(3):
+            current = {i: self._predecessor(o) for i, o in current.items()}
+            current = {i: o for i, o in current.items() if o}
+            if not current:
+                break
+            got = self.beliefs([(asks[i][0], o, asks[i][2]) for i, o in current.items()])
+            for (i, _), p in zip(list(current.items()), got, strict=True):
+                if p is not None:
+                    places[i] = p
+            current = {i: o for (i, o), p in zip(list(current.items()), got, strict=True) if p is None}
+        return places
 
     def single_view(self, queries: list[tuple], view: int = 0) -> list[BoxAnswer]:
         """Answer ``(t_o, b_o, b_h, t_q)`` queries in one view (person's box at ``t_q``)."""
