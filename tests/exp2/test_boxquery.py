@@ -67,3 +67,24 @@ def test_cli_ask_box_rejects_a_bad_box(capsys) -> None:
     code = main(["ask-box", "fig1_sally_anne", "--object", "0:10:1,2,3",
                  "--person", "0:10:1,2,3,4", "--at", "5"])
     assert code == 2 and "expected x,y,w,h" in capsys.readouterr().err
+
+
+def test_predecessor_is_the_lookalike_last_seen_where_the_object_was_born() -> None:
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from queries.exp2_parse import Parse
+
+    # o0 lives in frames 0-9 at x = 1.0, o1 (same look) is born at frame 10 at x = 1.05,
+    # o2 (same look) sits at x = 3.0 all along, o3 looks different and sits at x = 1.05
+    frame = np.concatenate([np.arange(10), np.arange(10, 20), np.arange(20), np.arange(20)])
+    entity = np.repeat([0, 1, 2, 3], [10, 10, 20, 20])
+    x = np.repeat([1.0, 1.05, 3.0, 1.05], [10, 10, 20, 20])
+    pos = np.column_stack([x, np.zeros_like(x), np.full_like(x, 0.75)])
+    red, blue = {"colour": "red"}, {"colour": "blue"}
+    parse = Parse(frame, entity, pos, np.zeros(len(x), dtype=np.int64), frame[:0], entity[:0], pos[:0],
+                  ("o0", "o1", "o2", "o3"), (), {"o0": red, "o1": red, "o2": red, "o3": blue}, None, "test")
+    qa = SimpleNamespace(parse=parse)
+    assert BoxQA._predecessor(qa, "o1") == "o0"
+    assert BoxQA._predecessor(qa, "o3") is None
