@@ -18,7 +18,7 @@ log = logging.getLogger(__name__)
 
 
 def _write_json(path: str, data: object) -> None:
-    from perception.sim.formats.fileio import atomic_write_text
+    from perception.fileio import atomic_write_text
 
     atomic_write_text(path, json.dumps(data, indent=2, sort_keys=True) + "\n")
 
@@ -118,7 +118,7 @@ def ask_box(script, seed, views, obj, person, t_q, truth, draw):  # type: ignore
     if draw:
         import cv2
 
-        from perception.sim.formats.fileio import atomic_write_bytes
+        from perception.fileio import atomic_write_bytes
         from queries.exp2_draw import draw_query
 
         ok, png = cv2.imencode(".png", draw_query(scene, query, ans))
