@@ -143,12 +143,12 @@ class _Progress:
 
 _SET_OPTIONS = [
     click.option("--dataset", type=click.Path(file_okay=False, exists=True),
-                 help="A dataset directory written by `beliefkb sim dataset`."),  # fmt: skip
+                 help="A dataset directory written by `beliefkb sim dataset`."),
     click.option("--seed", type=int, help="Build the simulated set of this seed on the fly instead."),
     click.option("--scenes", type=click.IntRange(1), default=2, show_default=True,
-                 help="Scenes of the on-the-fly set (--seed)."),  # fmt: skip
+                 help="Scenes of the on-the-fly set (--seed)."),
     click.option("--frames", type=click.IntRange(60), default=2272, show_default=True,
-                 help="Frames per scene of the on-the-fly set (--seed)."),  # fmt: skip
+                 help="Frames per scene of the on-the-fly set (--seed)."),
     click.option("--hide-progress", is_flag=True),
 ]
 

@@ -135,7 +135,10 @@ class _Index:
 
     def __init__(self, scene, res: FusionResult) -> None:  # type: ignore[no-untyped-def]
         a = res.assigned[res.assigned[:, 2] == 0]
-        rows = [np.searchsorted(scene.objects[v].frame, f) + i for v, f, i in zip(a[:, 0], a[:, 1], a[:, 3], strict=True)]
+        rows = [
+            np.searchsorted(scene.objects[v].frame, f) + i
+            for v, f, i in zip(a[:, 0], a[:, 1], a[:, 3], strict=True)
+        ]
         boxes = [scene.objects[v].box for v in range(len(scene.objects))]
         scores = [scene.objects[v].score for v in range(len(scene.objects))]
         order = np.lexsort((a[:, 0], a[:, 1]))
@@ -143,7 +146,9 @@ class _Index:
         rows_arr = np.asarray(rows, np.int64)[order] if rows else np.zeros(0, np.int64)
         self.box = np.array([boxes[v][r] for v, r in zip(self.view, rows_arr, strict=True)],
                             np.float64).reshape(-1, 4)  # fmt: skip
-        self.score = np.array([scores[v][r] for v, r in zip(self.view, rows_arr, strict=True)], np.float64)
+        self.score = np.array(
+            [scores[v][r] for v, r in zip(self.view, rows_arr, strict=True)], np.float64
+        )
         self.res = res
         self.rig = CameraRig(scene.world.cameras)
         self.tables = scene.objects
@@ -277,14 +282,17 @@ def run_scene(scene, n: int, config: FusionConfig, seed: int,  # type: ignore[no
 def table(parts: Sequence[dict[str, np.ndarray]], bin_by: str = "scene") -> dict[str, object]:
     """Table I: accuracy per interaction bin and overall, both models, and the query count."""
     inter = np.concatenate([p[bin_by] for p in parts]) if parts else np.zeros(0, np.int64)
-    out: dict[str, object] = {"queries": int(len(inter))}
+    out: dict[str, object] = {"queries": len(inter)}
     bins = np.minimum(inter, 3)
     out["counts"] = {b: int(np.sum(bins == int(b))) for b in BINS}
     for name in ("joint", "without_humans"):
         if parts and name not in parts[0]:
             continue
         ok = np.concatenate([p[name] for p in parts]) if parts else np.zeros(0, bool)
-        row = {b: (float(ok[bins == int(b)].mean()) if np.any(bins == int(b)) else float("nan")) for b in BINS}
+        row = {
+            b: (float(ok[bins == int(b)].mean()) if np.any(bins == int(b)) else float("nan"))
+            for b in BINS
+        }
         row["overall"] = float(ok.mean()) if len(ok) else float("nan")
         out[name] = row
     return out
@@ -341,7 +349,9 @@ def _trackeval_sequence(gt: np.ndarray, tr: np.ndarray) -> dict:
         g, r = gt[gb[f] : gb[f + 1]], tr[tb[f] : tb[f + 1]]
         data["gt_ids"].append(np.array([gid[v] for v in g[:, 1].tolist()], dtype=int))
         data["tracker_ids"].append(np.array([tid[v] for v in r[:, 1].tolist()], dtype=int))
-        data["similarity_scores"].append(iou(g[:, None, 2:6], r[None, :, 2:6]).reshape(len(g), len(r)))
+        data["similarity_scores"].append(
+            iou(g[:, None, 2:6], r[None, :, 2:6]).reshape(len(g), len(r))
+        )
     return data
 
 
@@ -362,14 +372,18 @@ def mot_metrics(scene, res: FusionResult) -> dict[str, dict[str, float]]:  # typ
         with contextlib.redirect_stdout(io.StringIO()):
             from trackeval.metrics import CLEAR, Identity
     except ImportError as err:
-        raise BeliefKBError("mot metrics: TrackEval is not installed; `pip install --no-deps trackeval`") from err
+        raise BeliefKBError(
+            "mot metrics: TrackEval is not installed; `pip install --no-deps trackeval`"
+        ) from err
     ix, T = _Index(scene, res), scene.n_frames
     gts, trs = [], []
     for v, vt in enumerate(scene.truths):
         t, o = np.nonzero(vt.obj_reason == VISIBLE)
         gts.append(np.column_stack([t + v * T, o, vt.obj_box[t, o]]).astype(np.float64))
         m = ix.view == v
-        trs.append(np.column_stack([ix.frame[m] + v * T, ix.entity[m], ix.box[m]]).astype(np.float64))
+        trs.append(
+            np.column_stack([ix.frame[m] + v * T, ix.entity[m], ix.box[m]]).astype(np.float64)
+        )
     out: dict[str, dict[str, float]] = {}
     for name, g, r in [*((str(v), gts[v], trs[v]) for v in range(len(gts))),
                        ("global", np.concatenate(gts), np.concatenate(trs))]:  # fmt: skip
@@ -378,5 +392,9 @@ def mot_metrics(scene, res: FusionResult) -> dict[str, dict[str, float]]:  # typ
             data = _trackeval_sequence(g, r)
             clear = CLEAR({"PRINT_CONFIG": False}).eval_sequence(data)
             ident = Identity({"PRINT_CONFIG": False}).eval_sequence(data)
-        out[name] = {"MOTA": float(clear["MOTA"]), "IDF1": float(ident["IDF1"]), "IDSW": int(clear["IDSW"])}
+        out[name] = {
+            "MOTA": float(clear["MOTA"]),
+            "IDF1": float(ident["IDF1"]),
+            "IDSW": int(clear["IDSW"]),
+        }
     return out

@@ -29,12 +29,20 @@ from kb.fusion.config import FusionConfig, fit_transition_probabilities
 
 log = logging.getLogger(__name__)
 
-__all__ = ["FitResult", "GRID", "fit_params", "load_params", "save_params"]
+__all__ = ["GRID", "FitResult", "fit_params", "load_params", "save_params"]
 
 #: The thresholds searched by :func:`fit_params` (``take_after`` frames, ``reach`` metres).
 GRID: tuple[tuple[int, float], ...] = ((8, 0.8), (15, 0.8), (25, 0.8), (15, 0.6), (15, 1.0))
 #: FusionConfig fields stored in params.json (scalars) besides ``transition``.
-FIELDS = ("take_after", "reach", "new_entity_cost", "missed_cost", "gate", "birth_score", "confirm_hits")
+FIELDS = (
+    "take_after",
+    "reach",
+    "new_entity_cost",
+    "missed_cost",
+    "gate",
+    "birth_score",
+    "confirm_hits",
+)
 
 
 @dataclass(frozen=True, slots=True)
@@ -77,7 +85,9 @@ def save_params(path: str | Path, fit: FitResult) -> None:
     data["train"] = list(fit.train)
     data["grid"] = [{"take_after": a, "reach": r, "score": s} for a, r, s in fit.grid]
     target = Path(path)
-    fd, tmp = tempfile.mkstemp(dir=target.parent if str(target.parent) else ".", prefix=f".{target.name}.")
+    fd, tmp = tempfile.mkstemp(
+        dir=target.parent if str(target.parent) else ".", prefix=f".{target.name}."
+    )
     with os.fdopen(fd, "w", encoding="utf-8") as handle:
         json.dump(data, handle, indent=1, sort_keys=True)
     os.replace(tmp, target)
@@ -101,6 +111,8 @@ def load_params(path: str | Path, base: FusionConfig | None = None) -> FusionCon
     if "transition" in data:
         p = np.asarray(data["transition"], dtype=np.float64)
         if p.shape != (2, 2) or not np.all(np.isfinite(p)) or np.any(p < 0):
-            raise BeliefKBError(f"{path}: transition: found {p.tolist()}, expected 2x2 probabilities")
+            raise BeliefKBError(
+                f"{path}: transition: found {p.tolist()}, expected 2x2 probabilities"
+            )
         kwargs["transition"] = p
     return replace(cfg, **kwargs)  # type: ignore[arg-type]

@@ -32,7 +32,9 @@ def test_queries_show_the_object_at_t_and_some_view_at_tq(scene) -> None:  # typ
 def test_interaction_counts_match_the_scene(scene) -> None:  # type: ignore[no-untyped-def]
     q = exp1.sample_queries(scene, 200, np.random.default_rng(1))
     names = [o.name for o in scene.world.objects]
-    for o, t, tq, between, total in zip(q.obj, q.t, q.t_q, q.interactions, q.scene_interactions, strict=True):
+    for o, t, tq, between, total in zip(
+        q.obj, q.t, q.t_q, q.interactions, q.scene_interactions, strict=True
+    ):
         lo, hi = min(t, tq), max(t, tq)
         name = names[o]
         assert total == scene.interactions(name)
@@ -57,9 +59,11 @@ def test_score_accepts_either_visible_view_and_rejects_bad_boxes(scene) -> None:
 def test_run_scene_and_table(scene) -> None:  # type: ignore[no-untyped-def]
     part = exp1.run_scene(scene, 150, FusionConfig(), seed=0)
     tab = exp1.table([part])
-    assert tab["queries"] == 150 and sum(tab["counts"].values()) == 150
+    assert tab["queries"] == 150
+    assert sum(tab["counts"].values()) == 150
     for name in ("joint", "without_humans"):
-        assert part[name].dtype == bool and len(part[name]) == 150
+        assert part[name].dtype == bool
+        assert len(part[name]) == 150
         assert tab[name]["overall"] == pytest.approx(part[name].mean())
     # untouched cups on a short scene are mostly found (the fusion works, not a stub)
     untouched = part["scene"] == 0
@@ -100,4 +104,5 @@ def test_mot_metrics_perfect_tracks_and_keys(scene) -> None:  # type: ignore[no-
     res = exp1.fuse_scene(scene, FusionConfig())
     out = exp1.mot_metrics(scene, res)
     assert set(out) == {"0", "1", "2", "3", "global"}
-    assert 0.5 < out["global"]["IDF1"] <= 1.0 and out["global"]["MOTA"] <= 1.0
+    assert 0.5 < out["global"]["IDF1"] <= 1.0
+    assert out["global"]["MOTA"] <= 1.0

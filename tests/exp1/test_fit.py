@@ -25,7 +25,8 @@ def test_fit_picks_the_best_grid_point_and_fits_transitions() -> None:
     assert [g[:2] for g in fit.grid] == [(8, 0.8), (15, 0.6), (25, 1.0)]
     # 18 transitions: free->free 14 (+1), free->held 1 (+1), held->held 2 (+1), held->free 1 (+1)
     p = fit.config.transition
-    assert p[1, 0] == pytest.approx(2 / 17) and p[0, 0] == pytest.approx(3 / 5)
+    assert p[1, 0] == pytest.approx(2 / 17)
+    assert p[0, 0] == pytest.approx(3 / 5)
 
 
 def test_params_round_trip(tmp_path) -> None:  # type: ignore[no-untyped-def]
@@ -33,7 +34,8 @@ def test_params_round_trip(tmp_path) -> None:  # type: ignore[no-untyped-def]
     path = tmp_path / "params.json"
     save_params(path, fit)
     cfg = load_params(path)
-    assert cfg.take_after == 20 and cfg.reach == 0.9
+    assert cfg.take_after == 20
+    assert cfg.reach == 0.9
     assert np.allclose(cfg.transition, fit.config.transition)
     assert json.loads(path.read_text())["train"] == ["train:1"]
     assert not list(tmp_path.glob(".params.json.*"))  # no temp file left behind

@@ -65,7 +65,11 @@ def test_a_young_duplicate_beside_an_object_is_merged_into_it() -> None:
 
 def test_an_old_object_is_not_merged() -> None:
     f = _fusion()
-    f.objects.add(np.array([[1.0, 0.5, 0.75], [1.05, 0.5, 0.75]]), np.zeros((2, 0)), np.zeros((2, 0), np.int64))
+    f.objects.add(
+        np.array([[1.0, 0.5, 0.75], [1.05, 0.5, 0.75]]),
+        np.zeros((2, 0)),
+        np.zeros((2, 0), np.int64),
+    )
     f.objects.hits[:] = [500, 400]  # both with a history (e.g. a swap put one where the other was)
     for _ in range(3 * f.cfg.merge_after):
         f._merge()
