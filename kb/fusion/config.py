@@ -129,7 +129,7 @@ class FusionConfig:
     clear_after: int = 5
     off_surface_held: bool = True
     merge_dist: float = 0.1
-    merge_after: int = 10
+    merge_after: int = 5
     reclaim: bool = True
 
 
