@@ -9,9 +9,9 @@ import numpy as np
 from kb.fusion.batch import ViewBatch
 from kb.fusion.config import FusionConfig
 from kb.fusion.joint import JointFusion
-from tests.fusion.scene import PinholeCamera
+from perception.calibration import look_at
 
-CAM = PinholeCamera.look_at((1.0, -2.5, 2.2), (1.0, 0.5, 0.5))
+CAM = look_at((1.0, -2.5, 2.2), (1.0, 0.5, 0.5))
 TABLE = np.array([[0.0, 0.0, 2.0, 1.0, 0.75]])  # x0, y0, x1, y1, z
 
 
