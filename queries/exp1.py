@@ -14,7 +14,9 @@ Answering (:func:`answer_queries`) follows the paper's two steps:
 2. the box of ``i`` at ``t_q``: a detection of view ``k'`` assigned to ``i`` at ``t_q``
    (highest score if several views have one); if none, ``i``'s joint position at
    ``t_q`` projected into the view where ``i`` was detected most recently (box size of
-   that detection).
+   that detection), snapped to that view's nearest detection within half a box height;
+   a held ``i`` is snapped instead to the detection nearest its hand-height position in
+   any view, within ``HELD_SNAP`` box heights (the hand itself is not observed).
 
 Scoring (:func:`score`): correct when the answered view is one where the object is
 visible at ``t_q`` (``obj_reason == VISIBLE``) and the IoU with its ground-truth box in
@@ -52,6 +54,7 @@ BINS = ("0", "1", "2", "3")  # "3" = 3 or more
 MIN_VISIBILITY = 0.3
 IOU_MIN = 0.5
 VISIBLE = 0  # perception.sim.groundtruth.VISIBLE
+HELD_SNAP = 6.0  # box heights: snapping radius of a held object's answer
 
 
 @dataclass(frozen=True, slots=True)
@@ -164,6 +167,11 @@ class _Index:
         lo, hi = np.searchsorted(self.frame, [frame, frame + 1])
         return slice(int(lo), int(hi))
 
+    def held(self, frame: int, row: int) -> bool:
+        """Whether the ``row``-th joint-track row of ``frame`` is held by an agent."""
+        lo = int(np.searchsorted(self.res.frame, frame))
+        return bool(self.res.holder[lo + row] > 0)
+
     def positions(self, frame: int) -> tuple[np.ndarray, np.ndarray]:
         lo, hi = np.searchsorted(self.res.frame, [frame, frame + 1])
         return self.res.entity[lo:hi], self.res.position[lo:hi]
@@ -222,6 +230,10 @@ def _answer_one(ix: _Index, entity: int, t_q: int) -> tuple[int, np.ndarray]:
     at = np.flatnonzero(ent == entity)
     if recent is None or len(at) == 0:
         return -1, np.zeros(4)
+    if ix.snap and ix.held(t_q, int(at[0])):
+        found = _held_snap(ix, pos[at[0]], t_q, recent[1][3])
+        if found is not None:
+            return found
     view, box = recent
     uv = ix.project(pos[at], view)[0]
     if not np.isfinite(uv[0]):
@@ -235,6 +247,25 @@ def _answer_one(ix: _Index, entity: int, t_q: int) -> tuple[int, np.ndarray]:
             if d.min() <= 0.5 * h:
                 return view, cand[int(d.argmin())]
     return view, guess
+
+
+def _held_snap(ix: _Index, point: np.ndarray, t_q: int, h: float) -> tuple[int, np.ndarray] | None:
+    """A held, undetected entity: the detection nearest its hand-height position in any view.
+
+    The hand is not observed (the holder's floor position stands for it), so the radius is
+    ``HELD_SNAP`` box heights; None when no view has a detection that near.
+    """
+    best: tuple[float, int, np.ndarray] | None = None
+    for view in range(len(ix.tables)):
+        uv = ix.project(point[None, :], view)[0]
+        cand = ix.raw_boxes(view, t_q)
+        if not np.isfinite(uv[0]) or len(cand) == 0:
+            continue
+        d = np.linalg.norm(_centre(cand) - (uv - np.array([0.0, h / 2])), axis=1)
+        j = int(d.argmin())
+        if d[j] <= HELD_SNAP * cand[j, 3] and (best is None or d[j] < best[0]):
+            best = (float(d[j]), view, cand[j])
+    return None if best is None else (best[1], best[2])
 
 
 def answer_queries(scene, res: FusionResult, q: Queries) -> tuple[np.ndarray, np.ndarray]:  # type: ignore[no-untyped-def]
