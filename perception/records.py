@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-__all__ = ["Detection", "Pose", "Track", "COCO17_KEYPOINTS"]
+__all__ = ["COCO17_KEYPOINTS", "Detection", "Pose", "Track"]
 
 #: Keypoint order of the COCO-17 skeleton (AlphaPose, MMPose, YOLOv8-pose).
 COCO17_KEYPOINTS: tuple[str, ...] = (
