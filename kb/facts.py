@@ -57,6 +57,7 @@ def scenario_facts(scenario: Scenario) -> str:
     out += [f"init({term_text(f)})." for f in scenario.init]
     out += [f"init_believes({chain_term(c)},{term_text(f)})." for c, f in scenario.beliefs]
     out += [f"happens({term_text(e.term)},{e.time})." for e in scenario.events]
+    out += [f"carried_reach({a},{x})." for a, x in scenario.carried_reaches]
     return "\n".join(out)
 
 

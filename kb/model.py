@@ -106,6 +106,7 @@ class Scenario:
     source: str = ""
     expect_failures: tuple[str, ...] | None = None
     steps: int | None = None
+    carried_reaches: tuple[tuple[str, str], ...] = ()
 
     @property
     def horizon(self) -> int:

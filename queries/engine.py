@@ -91,7 +91,7 @@ class KB:
         """The temporal knowledge graph: reality and every first-order (and queried) belief."""
         if self._graph is None:
             horizon, atoms, carried = self.scenario.horizon, [], None
-            spans = [(s, min(s + self.window, horizon)) for s in range(0, max(horizon, 1), self.window)]
+            spans = self._spans(horizon)
             for start, end in spans:
                 part = self._window(start, end, carried)
                 program = [scenario_facts(part), "carried." if carried else "",
@@ -119,7 +119,7 @@ class KB:
         parsed = [self._parse(q, horizon) for q in queries]
         times = [horizon if q.time is None else q.time for q in parsed]
         chains = "\n".join(filter(None, (query_chains(q) for q in parsed)))
-        spans = [(s, min(s + self.window, horizon)) for s in range(0, max(horizon, 1), self.window)]
+        spans = self._spans(horizon)
         out: list[list[Answer]] = [[] for _ in parsed]
         self.failures = []
         carried: Scenario | None = None
@@ -133,7 +133,7 @@ class KB:
             if explain:
                 program += [EXPLAIN_RULES, SHOW_EXPLAIN]
             if not last:
-                program.append("#show final_holds/1. #show final_bv/3.")
+                program.append("#show final_holds/1. #show final_bv/3. #show final_reach/2.")
             result = solve((*core_rules(), *self.rule_files), "\n".join(program), timeout=self.timeout,
                            user_files=tuple(f.name for f in self.rule_files))
             ground_s, solve_s = ground_s + result.ground_s, solve_s + result.solve_s
@@ -143,6 +143,13 @@ class KB:
                                 models=result.models)
         self.failures.sort(key=lambda f: (f[1], f[0], f[2]))
         return out
+
+    def _spans(self, horizon: int) -> list[tuple[int, int]]:
+        """The windows ``(start, end)`` to solve. Rule files may name absolute steps (saw/3,
+        also_observes/3, ...) that a window cannot shift, so with rule files one solve."""
+        if self.rule_files or horizon <= self.window:
+            return [(0, horizon)]
+        return [(s, min(s + self.window, horizon)) for s in range(0, horizon, self.window)]
 
     def _window(self, start: int, end: int, carried: Scenario | None) -> Scenario:
         """The scenario of steps ``start..end-1``, from the carried state when not the first."""
@@ -157,7 +164,10 @@ class KB:
         beliefs = tuple((chain_agents(a.arguments[0]), symbol_to_term(a.arguments[2]))
                         for a in result.atoms if a.name == "final_bv")
         objects = {n: ObjectSpec(o.appearance, {}) for n, o in part.objects.items()}
-        return replace(part, objects=objects, init=init, beliefs=beliefs)  # type: ignore[arg-type]
+        reaches = tuple((str(a.arguments[0]), str(a.arguments[1]))
+                        for a in result.atoms if a.name == "final_reach")
+        return replace(part, objects=objects, init=init, beliefs=beliefs,  # type: ignore[arg-type]
+                       carried_reaches=reaches)
 
     def _collect(self, result: SolveResult, parsed: list[Query], times: list[int], mine: list[int],
                  start: int, explain: bool, out: list[list[Answer]]) -> None:

@@ -1,19 +1,29 @@
 % helping.lp -- which object to hand to someone who reaches for one.
 %
-% Defines:   target/3, intended/4, wants/4, suitable/3, should_give/3, help_dist/4
+% Defines:   target/3, intended/4, wants/4, suitable/3, should_give/3, help_dist/4, final_reach/2
 % Reads:     world.lp, perception.lp (lookalike/2), belief.lp (believes/3 via need/2);
-%            optional: pos/3 (integer place coordinates)
+%            optional: pos/3 (integer place coordinates), carried_reach/2 (the latest reach
+%            before this window of a long scenario)
 % Constants: none
 % Paper:     Sec. V-D, the helping task (Fig. 5): if the recipient holds a false belief about
 %            what they reach for, hand over another suitable object, the closest one
 % Tested by: tests/rules/test_helping.py
 
 #defined pos/3.
+#defined carried_reach/2.
 
 % --- what A reaches for: the latest reach before T -------------------------------
 reach_step(A,T,S) :- need(c(A,nil),T), agent(A), S = #max{ S2 : ok(reach(A,_),S2), S2 <= T },
                      S >= 0.
 target(A,X,T) :- reach_step(A,T,S), ok(reach(A,X),S).
+% A reach from before this window of a long scenario (handed over as carried_reach/2).
+reached_here(A,T) :- reach_step(A,T,_).
+target(A,X,T) :- need(c(A,nil),T), carried_reach(A,X), not reached_here(A,T).
+% The latest reach at the last time point, handed to the next window.
+final_reach(A,X) :- agent(A), horizon(N), S = #max{ S2 : ok(reach(A,_),S2) }, S >= 0,
+                    ok(reach(A,X),S), S < N.
+final_reach(A,X) :- carried_reach(A,X), not reached_in_window(A).
+reached_in_window(A) :- ok(reach(A,_),_).
 
 % --- what A takes it for: X, or a look-alike A believes stands where X is ----------
 site(O,X,T) :- target(_,O,T), holds(at(O,X),T).

@@ -7,6 +7,7 @@ point, asked with windows of 1 and 3 steps against one whole-story solve.
 from __future__ import annotations
 
 from dataclasses import replace
+from pathlib import Path
 
 import pytest
 
@@ -54,3 +55,16 @@ def test_windowed_graph_equals_the_whole_one(seed: int):
         return sorted(json.dumps([u, v, d], sort_keys=True) for u, v, d in kb.graph().edges(data=True))
 
     assert edges(replace(KB.from_scenario(story), window=2)) == edges(KB.from_scenario(story))
+
+
+SUITE = sorted((Path(__file__).parent.parent / "scenarios").glob("*/*.yaml"))
+
+
+@pytest.mark.parametrize("path", [p for p in SUITE if p.parent.name in ("helping", "edge", "classic")],
+                         ids=lambda p: p.stem)
+def test_suite_files_give_their_expected_answers_window_by_window(path: Path):
+    kb = replace(KB.from_scenario(path), window=2)
+    cases = [q for q in kb.scenario.queries if q.expect is not None]
+    for case, answers in zip(cases, kb.ask_many([q.text for q in cases], explain=False), strict=True):
+        got = {tuple(sorted(a.bindings.items())) for a in answers}
+        assert got == {tuple(sorted(e.items())) for e in case.expect or ()}, f"{case.where}: {case.text}"
