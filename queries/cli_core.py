@@ -25,6 +25,11 @@ timeout_option = click.option("--timeout", default=60.0, show_default=True, meta
                               help="Time limit for solving.")
 
 
+def kb_options(command):  # type: ignore[no-untyped-def]
+    """The options every command that builds a KB takes: --rules, --allow-scripts, --timeout."""
+    return rules_option(scripts_option(timeout_option(command)))
+
+
 def _print_answers(kb: KB, query: str, as_json: bool, explain: bool) -> None:
     answers = kb.ask(query)
     if as_json:
@@ -45,9 +50,7 @@ def _print_answers(kb: KB, query: str, as_json: bool, explain: bool) -> None:
 @click.command()
 @click.argument("scenario", type=click.Path())
 @click.argument("query")
-@rules_option
-@scripts_option
-@timeout_option
+@kb_options
 @click.option("--json", "as_json", is_flag=True, help="Answers as one JSON object.")
 def query(scenario: str, query: str, rules: tuple[str, ...], allow_scripts: bool, timeout: float,
           as_json: bool) -> None:
@@ -64,9 +67,7 @@ def query(scenario: str, query: str, rules: tuple[str, ...], allow_scripts: bool
 @click.command()
 @click.argument("scenario", type=click.Path())
 @click.argument("query")
-@rules_option
-@scripts_option
-@timeout_option
+@kb_options
 def explain(scenario: str, query: str, rules: tuple[str, ...], allow_scripts: bool, timeout: float) -> None:
     """Answer QUERY over SCENARIO with the observations each answer rests on.
 
@@ -81,9 +82,7 @@ def explain(scenario: str, query: str, rules: tuple[str, ...], allow_scripts: bo
 
 @click.command()
 @click.argument("directory", type=click.Path())
-@rules_option
-@scripts_option
-@timeout_option
+@kb_options
 def suite(directory: str, rules: tuple[str, ...], allow_scripts: bool, timeout: float) -> None:
     """Run every scenario file under DIRECTORY as a test case; exit 1 on any failure.
 
@@ -139,9 +138,7 @@ def demo() -> None:
 @click.argument("scenario", type=click.Path())
 @click.option("--out", "out", required=True, type=click.Path(), help="HTML file to write.")
 @click.option("--kb", "kb_file", type=click.Path(), help="Also save the KB as JSON to FILE.")
-@rules_option
-@scripts_option
-@timeout_option
+@kb_options
 def graph(scenario: str, out: str, kb_file: str | None, rules: tuple[str, ...], allow_scripts: bool,
           timeout: float) -> None:
     """Draw reality and each agent's belief over time as an HTML page (and save the KB).
