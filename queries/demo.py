@@ -166,8 +166,34 @@ def fuse(pipe: Pipeline, surfaces: np.ndarray, hide: bool) -> None:
             for v in range(len(pipe.cameras))
         ]
         fusion.step(t, views)
-    pipe.fusion = fusion.result()
+    pipe.fusion = reidentify_people(pipe, fusion.result())
     pipe.timings.fusion += time.perf_counter() - start
+
+
+@dataclass(frozen=True, slots=True)
+class _PeopleTable:
+    """One view's person detections in step order: ``frame`` (N,) and ``feature`` (N, D)."""
+
+    frame: np.ndarray
+    feature: np.ndarray
+
+
+def reidentify_people(pipe: Pipeline, res: FusionResult) -> FusionResult:
+    """Relabel fused agents by clustering people's appearance features (the same step as
+    Experiment 2's parse, :func:`queries.exp2_reid.reidentify_agents`): the fusion may split
+    one person into two agents or merge two, which breaks take/put chains."""
+    from queries.exp2_reid import reidentify_agents
+
+    dim = _feature_dims(pipe)[1]
+    if dim == 0 or len(res.agent) == 0:
+        return res
+    tables = []
+    for v in range(len(pipe.cameras)):
+        frames = [t for t, step in enumerate(pipe.poses) for _ in step[v]]
+        feats = [p.feature if p.feature is not None else np.zeros(dim) for step in pipe.poses for p in step[v]]
+        tables.append(_PeopleTable(np.asarray(frames, dtype=np.int64),
+                                   np.asarray(feats, dtype=np.float64).reshape(-1, dim)))
+    return reidentify_agents(res, tables, len(pipe.poses))
 
 
 def _feature_dims(pipe: Pipeline) -> tuple[int, int]:
@@ -271,6 +297,12 @@ def agent_rooms(
     return out
 
 
+#: Attributes people are taken to tell objects apart by in the rule base. Material is left
+#: out: the built-in detector's material accuracy is 0.573 on its held-out test scenes
+#: (docs/perception.md), too close to chance to decide whether two cups look alike.
+APPEARANCE_KEYS: tuple[str, ...] = ("colour",)
+
+
 def named_runs(
     pipe: Pipeline, places: Sequence[Place]
 ) -> tuple[dict[str, dict[str, str]], list[StateRun]]:
@@ -288,7 +320,8 @@ def named_runs(
     located = sorted({r.entity for r in runs if r.relation == "held" or r.value != "unknown"})
     order = {e: i for i, e in enumerate(located)}
     probs = _attribute_probs(pipe)
-    objects = {pipe.object_names[e]: vote_attributes(probs.get(e, {}), ATTRIBUTES) for e in located}
+    objects = {pipe.object_names[e]: {k: v for k, v in vote_attributes(probs.get(e, {}), ATTRIBUTES).items()
+                                      if k in APPEARANCE_KEYS} for e in located}
     renamed = [StateRun(order[r.entity], r.relation, holders.get(r.value, r.value) if r.relation == "held"
                         else r.value, r.start, r.end) for r in runs if r.entity in order]  # fmt: skip
     return objects, renamed
