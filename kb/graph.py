@@ -16,8 +16,9 @@ from collections.abc import Iterable
 import clingo
 import networkx as nx
 
-from kb.facts import chain_agents
-from kb.model import Scenario
+from kb.facts import chain_agents, symbol_to_term
+from kb.model import Scenario, Term
+from kb.scenario import fluent_key
 
 __all__ = ["END", "KIND", "RELATION", "START", "build_graph", "intervals", "relation_at"]
 
@@ -58,7 +59,9 @@ def build_graph(scenario: Scenario, atoms: Iterable[clingo.Symbol]) -> nx.MultiD
     for atom in atoms:
         if atom.name == "holds":
             fluent_sym, time_sym = atom.arguments
-            real[_key(fluent_sym)].append((time_sym.number, str(fluent_sym)))
+            fluent_term = symbol_to_term(fluent_sym)
+            if isinstance(fluent_term, Term):
+                real[fluent_key(fluent_term)].append((time_sym.number, str(fluent_sym)))
         elif atom.name == "bv":
             chain_sym, key_sym, value_sym, time_sym = atom.arguments
             beliefs[(str(chain_sym), str(key_sym))].append((time_sym.number, str(value_sym)))
@@ -73,14 +76,6 @@ def build_graph(scenario: Scenario, atoms: Iterable[clingo.Symbol]) -> nx.MultiD
                 g.add_edge(agents[0], target, **{RELATION: "believes", CHAIN: agents,
                                                  FLUENT: value, START: start, END: end})
     return g
-
-
-def _key(fluent: clingo.Symbol) -> str:
-    if fluent.name in ("at", "held"):
-        return f"loc({fluent.arguments[0]})"
-    if fluent.name in ("in", "out"):
-        return f"room({fluent.arguments[0]})"
-    return f"val({fluent.arguments[0]},{fluent.arguments[1]})"
 
 
 def _add_fluent_edge(g: nx.MultiDiGraph, fluent: str, start: int, end: int) -> None:

@@ -8,6 +8,7 @@ and time points the queries ask about.
 from __future__ import annotations
 
 from kb.errors import QuerySyntaxError
+from kb.facts import chain_term
 from queries.language import FLUENTS, QTerm, Query
 
 __all__ = ["EXPLAIN_RULES", "SHOW_ANSWERS", "SHOW_EXPLAIN", "compile_parts", "compile_query", "query_chains"]
@@ -40,10 +41,7 @@ def _text(term: QTerm) -> str:
 
 
 def _chain_text(agents: tuple[QTerm, ...]) -> str:
-    text = "nil"
-    for agent in reversed(agents):
-        text = f"c({_text(agent)},{text})"
-    return text
+    return chain_term([_text(a) for a in agents])
 
 
 def _chain_guards(agents: tuple[QTerm, ...]) -> list[str]:

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import clingo
 
-from kb.facts import symbol_to_value
+from kb.facts import chain_term, symbol_to_value
 from queries.language import FLUENTS, QTerm, Query
 
 __all__ = ["Explanation", "explain_answer"]
@@ -47,13 +47,6 @@ def _fill(term: QTerm, bindings: dict[str, str]) -> str:
     return f"{term.name}({','.join(_fill(a, bindings) for a in term.args)})"
 
 
-def _chain_text(agents: list[str]) -> str:
-    text = "nil"
-    for agent in reversed(agents):
-        text = f"c({agent},{text})"
-    return text
-
-
 def _why(sym: clingo.Symbol, offset: int) -> str:
     name, args = sym.name, sym.arguments
     if name == "saw":
@@ -76,7 +69,7 @@ def explain_answer(query: Query, bindings: dict[str, str], time: int,
     idx = _index(atoms)
     core, chain = query.core, [_fill(a, bindings) for a in query.chain]
     if chain and core.name in FLUENTS:
-        return _explain_belief(_chain_text(chain), " thinks ".join(chain), _fill(core, bindings), time,
+        return _explain_belief(chain_term(chain), " thinks ".join(chain), _fill(core, bindings), time,
                                idx, offset)
     if core.name in FLUENTS:
         fluent = _fill(core, bindings)
