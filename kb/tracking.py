@@ -1,7 +1,7 @@
 """Single-view tracker: the robot parse graph of one view, standing alone.
 
 Each frame, the boxes of the view's tracks are predicted by a constant-velocity Kalman
-filter (:mod:`kb.fusion.kalman`) and the detections are assigned to them by the padded
+filter on ``(cx, cy, w, h)`` (:mod:`kb.tracking_kalman`, BoT-SORT's parametrisation) and the detections are assigned to them by the padded
 Kuhn-Munkres assignment of :mod:`kb.fusion.assignment`, with the pair energy
 ``1 - IoU`` (the image-plane form of the spatial term; there is no appearance feature in
 MOTChallenge detections) and priced "missed" / "new" choices. Association runs in two
@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from kb.fusion import kalman
+from kb import tracking_kalman as kalman
 from kb.fusion.assignment import resolve_identities
 from kb.fusion.motfile import MotBoxes
 
@@ -109,7 +109,7 @@ class _Tracks:
 
     def __init__(self) -> None:
         self.mean = np.zeros((0, 8))
-        self.cov = np.zeros((0, 8, 8))
+        self.cov = np.zeros((0, 4, 2, 2))
         self.key = np.zeros(0, dtype=np.int64)
         self.hits = np.zeros(0, dtype=np.int64)
         self.lost = np.zeros(0, dtype=np.int64)  # frames since the last match
@@ -119,20 +119,20 @@ class _Tracks:
         self.mean, self.cov, self.key = self.mean[mask], self.cov[mask], self.key[mask]
         self.hits, self.lost = self.hits[mask], self.lost[mask]
 
-    def add(self, xyah: np.ndarray) -> np.ndarray:
-        mean, cov = kalman.initiate(xyah)
-        keys = self.next_key + np.arange(len(xyah))
-        self.next_key += len(xyah)
+    def add(self, state: np.ndarray) -> np.ndarray:
+        mean, cov = kalman.initiate(state)
+        keys = self.next_key + np.arange(len(state))
+        self.next_key += len(state)
         self.mean, self.cov = np.concatenate([self.mean, mean]), np.concatenate([self.cov, cov])
         self.key = np.concatenate([self.key, keys])
-        self.hits = np.concatenate([self.hits, np.ones(len(xyah), dtype=np.int64)])
-        self.lost = np.concatenate([self.lost, np.zeros(len(xyah), dtype=np.int64)])
+        self.hits = np.concatenate([self.hits, np.ones(len(state), dtype=np.int64)])
+        self.lost = np.concatenate([self.lost, np.zeros(len(state), dtype=np.int64)])
         return keys
 
 
 def _associate(tracks: _Tracks, box: np.ndarray, score: np.ndarray, cfg: TrackerConfig, frame: int):
     """Three matching passes; returns (track index, detection index) pairs and unmatched dets."""
-    pred = kalman.to_xywh(tracks.mean)
+    pred = kalman.to_box(tracks.mean)
     confirmed = tracks.hits >= cfg.min_hits
     is_high = score >= cfg.high_score
     free_t = np.ones(len(pred), dtype=bool)
@@ -163,22 +163,22 @@ def _step(tracks: _Tracks, box: np.ndarray, score: np.ndarray, cfg: TrackerConfi
     """One frame; returns (keys, boxes, scores) of the tracks matched in this frame."""
     if len(tracks.key):
         lost = tracks.lost > 0
-        tracks.mean[lost, 7] = 0.0  # a lost track keeps its height (ByteTrack)
+        tracks.mean[lost, 6:] = 0.0  # a lost track keeps its size (BoT-SORT)
         tracks.mean, tracks.cov = kalman.predict(tracks.mean, tracks.cov)
     pairs, unmatched = _associate(tracks, box, score, cfg, frame)
     t, d = pairs[:, 0], pairs[:, 1]
     tracks.mean[t], tracks.cov[t] = kalman.update(
-        tracks.mean[t], tracks.cov[t], kalman.to_xyah(box[d])
+        tracks.mean[t], tracks.cov[t], kalman.to_state(box[d])
     )
     tracks.hits[t] += 1
     tracks.lost += 1
     tracks.lost[t] = 0
-    out_box = box[d] if cfg.detection_boxes else kalman.to_xywh(tracks.mean[t])
+    out_box = box[d] if cfg.detection_boxes else kalman.to_box(tracks.mean[t])
     out_keys, out_score = tracks.key[t], score[d]
     tentative = tracks.hits < cfg.min_hits
     tracks.keep(~((tentative & (tracks.lost > 0)) | (tracks.lost > cfg.max_lost)))
     born = unmatched[score[unmatched] >= cfg.birth_score]
-    keys = tracks.add(kalman.to_xyah(box[born]))
+    keys = tracks.add(kalman.to_state(box[born]))
     return (
         np.concatenate([out_keys, keys]),
         np.concatenate([out_box, box[born]]),

@@ -104,7 +104,7 @@ def test_cli_track(script_runner, tmp_path):
     out = tmp_path / "tracks.txt"
     result = script_runner.run(["beliefkb", "track", str(DATA / "det.txt"), "--out", str(out)])
     assert result.returncode == 0, result.stderr
-    assert result.stdout == "71 frames, 321 detections -> 14 tracks, 351 boxes\n"
+    assert result.stdout == "71 frames, 321 detections -> 14 tracks, 356 boxes\n"
     assert read_mot(out).frame.max() == 70
 
 
@@ -145,4 +145,4 @@ def test_tracker_on_dev_sequence_regression(bench_modules):
     mot_eval, _ = bench_modules
     dets, gt = read_mot(DATA / "det.txt"), read_mot(DATA / "gt.txt")
     m = mot_eval.evaluate(rows(gt), rows(track(dets)))
-    assert (round(m["MOTA"], 3), round(m["IDF1"], 3), m["IDSW"]) == (0.582, 0.696, 4)
+    assert (round(m["MOTA"], 3), round(m["IDF1"], 3), m["IDSW"]) == (0.638, 0.708, 3)
