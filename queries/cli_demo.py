@@ -135,6 +135,14 @@ def demo(
     type=click.Path(exists=True, path_type=Path),
     help="JSON Lines records of 'beliefkb perception detect' instead of running the built-in detector.",
 )
+@click.option("--coco", multiple=True, type=click.Path(exists=True, path_type=Path),
+              help="COCO results JSON of one view's objects; repeat once per view, in view order.")
+@click.option("--alphapose", multiple=True, type=click.Path(exists=True, path_type=Path),
+              help="AlphaPose JSON of one view's people; repeat once per view, in view order.")
+@click.option("--mot", multiple=True, type=click.Path(exists=True, path_type=Path),
+              help="MOTChallenge det.txt of one view's objects; repeat once per view.")
+@click.option("--mot-people", multiple=True, type=click.Path(exists=True, path_type=Path),
+              help="MOTChallenge det.txt of one view's people; repeat once per view.")
 @click.option(
     "--rules",
     "rules",
@@ -169,6 +177,10 @@ def run(
     calibration: Path,
     places: Path,
     detections: Path | None,
+    coco: tuple[Path, ...],
+    alphapose: tuple[Path, ...],
+    mot: tuple[Path, ...],
+    mot_people: tuple[Path, ...],
     rules: tuple[Path, ...],
     queries: tuple[str, ...],
     sync: str,
@@ -186,7 +198,7 @@ def run(
     ...
     wrote run-out/report.html and run-out/kb.json
     """
-    from queries.demo_user import RunOptions, run_user
+    from queries.demo_user import RunOptions, run_user, view_files
 
     opt = RunOptions(
         out=out,
@@ -194,6 +206,7 @@ def run(
         places=places,
         views=views,
         detections=detections,
+        view_files=view_files(coco, alphapose, mot, mot_people),
         rules=rules,
         queries=queries,
         sync=sync,
