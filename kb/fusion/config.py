@@ -105,6 +105,20 @@ class FusionConfig:
     reclaim : bool
         Re-identify a held, unseen object in an unmatched proposal where it was taken from
         or within ``reach`` of its holder, before starting a new entity.
+    appearance_gate, agent_appearance_gate : float
+        Object (agent) pairs whose appearance energy E_A exceeds this are forbidden, in the
+        assignment, in births joining an earlier view's birth, in re-identification and in
+        merges (0: no gate; ignored without features). Fitted by ``beliefkb fit``.
+    reid : bool
+        Re-identification by appearance before any birth: an unmatched proposal is an
+        unseen entity of the same look (agents: any agent unseen this frame; objects: a held
+        one, or a free one missing ``reid_after`` frames, at ``reid_penalty`` more energy).
+    reid_metres : float
+        Metres of distance that cost as much as one unit of E_A in re-identification.
+    reid_after : int
+        Frames a free object must have been missing before a proposal elsewhere may re-identify it.
+    reid_penalty : float
+        Extra energy of re-identifying a free missing object (held ones are preferred).
     """
 
     weights: EnergyWeights = field(default_factory=EnergyWeights)
@@ -131,6 +145,12 @@ class FusionConfig:
     merge_dist: float = 0.1
     merge_after: int = 5
     reclaim: bool = True
+    appearance_gate: float = 0.7
+    agent_appearance_gate: float = 0.7
+    reid: bool = True
+    reid_metres: float = 2.0
+    reid_after: int = 30
+    reid_penalty: float = 1.0
 
 
 def fit_transition_probabilities(sequences: Iterable[np.ndarray], alpha: float = 1.0) -> np.ndarray:

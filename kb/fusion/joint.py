@@ -33,6 +33,7 @@ from kb.fusion.assignment import resolve_identities, resolve_views
 from kb.fusion.batch import CameraRig, ViewBatch, stack_views
 from kb.fusion.config import FusionConfig
 from kb.fusion.costs import CostInputs, agent_cost, object_cost
+from kb.fusion.identity import appearance_gate, reidentify
 from kb.fusion.views import ViewProposals
 
 log = logging.getLogger(__name__)
@@ -159,6 +160,10 @@ class JointFusion:
             cost, world, new, tolerance = oc.cost, oc.world_free, oc.new, oc.tolerance
             state, world_held = oc.state, oc.world_held
         cost[~ents.alive] = np.inf
+        gate = self.cfg.agent_appearance_gate if kind else self.cfg.appearance_gate
+        far = appearance_gate(ents.feat, batch.feature, gate)
+        if far is not None:
+            cost[far] = np.inf
         visible = self.rig.visible(ents.pos).T & ((ents.holder == 0) & ents.alive)[:, None]
         missed = np.where(visible, self.cfg.missed_cost, 0.0)
         pairs, unmatched = resolve_views(cost, batch.view, missed, new, frame=frame)
@@ -166,7 +171,9 @@ class JointFusion:
         unmatched = unmatched[ok]
         n_matched = len(pairs)
         if not kind and self.cfg.reclaim:
-            pairs, unmatched = self._reclaim(pairs, unmatched, world, tolerance)
+            pairs, unmatched = self._reclaim(pairs, unmatched, world, tolerance, batch.feature)
+        if self.cfg.reid:
+            pairs, unmatched = self._reid(ents, kind, batch, pairs, unmatched, world)
         born = self._births(ents, batch, world, unmatched, tolerance)
         ids = np.concatenate([pairs[:, 0], born])
         props = np.concatenate([pairs[:, 1], unmatched])
@@ -194,9 +201,8 @@ class JointFusion:
         self.objects.origin[picked] = self.objects.pos[picked]
         holder[seen] = held_votes[seen]
 
-    def _reclaim(
-        self, pairs: np.ndarray, cols: np.ndarray, world: np.ndarray, tolerance: np.ndarray
-    ) -> tuple[np.ndarray, np.ndarray]:
+    def _reclaim(self, pairs: np.ndarray, cols: np.ndarray, world: np.ndarray, tolerance: np.ndarray,
+                 feature: np.ndarray) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
         """Unmatched object proposals that re-identify held, unseen objects (put down).
 
         A proposal within ``tolerance`` of where a held object was taken from (it was only
@@ -217,6 +223,9 @@ class JointFusion:
         d_hand = np.linalg.norm(hand[:, None, :2] - w[None, :, :2], axis=2)
         d_hand[~(d_hand <= self.cfg.reach)] = np.inf
         cost = np.minimum(d_origin, d_hand + self.cfg.reach)
+        far = appearance_gate(None if objs.feat is None else objs.feat[idx], feature[cols], self.cfg.appearance_gate)
+        if far is not None:
+            cost[far] = np.inf
         result = resolve_identities(cost, 0.0, self.cfg.new_entity_cost)
         if len(result.pairs) == 0:
             return pairs, cols
@@ -227,6 +236,36 @@ class JointFusion:
         rest = np.setdiff1d(np.arange(len(cols)), result.pairs[:, 1])
         log.debug("held objects %s re-identified where put down", ent)
         return np.concatenate([pairs, got]), cols[rest]
+
+    def _reid(self, ents: _Entities, kind: int, batch: ViewBatch, pairs: np.ndarray,
+              cols: np.ndarray, world: np.ndarray) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
+        """Unmatched proposals re-identified by appearance as unseen entities (before births).
+
+        Agents: any live agent not matched this frame. Objects: held ones not matched (put
+        down out of ``reach`` of where the fusion thinks the holder is), or free ones missing
+        ``reid_after`` frames (taken unnoticed), the latter at ``reid_penalty`` more energy.
+        A re-identified object is free.
+        """
+        cand = ents.alive & (ents.hits >= self.cfg.confirm_hits)
+        cand[pairs[:, 0]] = False
+        if not kind:
+            held = ents.holder > 0
+            cand &= held | (ents.missing >= self.cfg.reid_after)
+        idx = np.flatnonzero(cand)
+        if len(idx) == 0 or len(cols) == 0:
+            return pairs, cols
+        penalty = np.zeros(len(idx)) if kind else np.where(ents.holder[idx] > 0, 0.0, self.cfg.reid_penalty)
+        gate = self.cfg.agent_appearance_gate if kind else self.cfg.appearance_gate
+        ent, col = reidentify(ents.feat, ents.pos, idx, penalty, batch.feature[cols], world[cols], gate,
+                              self.cfg.reid_metres, self.cfg.new_entity_cost)  # fmt: skip
+        if len(ent) == 0:
+            return pairs, cols
+        if not kind:
+            ents.holder[ent] = 0
+            ents.origin[ent] = np.nan
+        log.debug("%s %s re-identified by appearance", "agents" if kind else "objects", ent)
+        got = np.column_stack([ent, cols[col]]).astype(pairs.dtype)
+        return np.concatenate([pairs, got]), np.delete(cols, col)
 
     def _births(
         self,
@@ -245,6 +284,10 @@ class JointFusion:
             earlier = np.arange(first, len(ents))[ents.alive[first:]]
             dist = np.linalg.norm(ents.pos[earlier, None, :] - world[None, c, :], axis=2)
             dist[dist > tolerance[None, c]] = np.inf
+            gate = self.cfg.appearance_gate if ents is self.objects else self.cfg.agent_appearance_gate
+            far = appearance_gate(None if ents.feat is None else ents.feat[earlier], batch.feature[c], gate)
+            if far is not None:
+                dist[far] = np.inf
             result = resolve_identities(dist, 0.0, self.cfg.new_entity_cost, view=v)
             out[sel[result.pairs[:, 1]]] = earlier[result.pairs[:, 0]]
             fresh = result.unmatched_proposals
@@ -300,11 +343,18 @@ class JointFusion:
         self._close = close
         for (a, b), n in close.items():
             young = objs.hits[b] <= self.cfg.merge_after + self.cfg.confirm_hits + 20
-            if n >= self.cfg.merge_after and young and objs.alive[a] and objs.alive[b]:
+            if n >= self.cfg.merge_after and young and objs.alive[a] and objs.alive[b] and self._looks_alike(a, b):
                 objs.alive[b] = False
                 objs.alias[b] = a
                 objs.hits[a] += objs.hits[b]
                 log.debug("object %d merged into %d", b, a)
+
+    def _looks_alike(self, a: int, b: int) -> bool:
+        """Whether objects ``a`` and ``b`` pass the appearance gate (True without features)."""
+        feat = self.objects.feat
+        far = appearance_gate(None if feat is None else feat[[a]], feat[[b]] if feat is not None else np.zeros((1, 0)),
+                              self.cfg.appearance_gate)  # fmt: skip
+        return far is None or not bool(far[0, 0])
 
     def _roots(self) -> np.ndarray:
         """(N,) the entity each object's rows are reported under (merges followed to the end)."""
