@@ -1,20 +1,23 @@
 """Single-view tracker: the robot parse graph of one view, standing alone.
 
 Each frame, the boxes of the view's tracks are predicted by a constant-velocity Kalman
-filter on ``(cx, cy, w, h)`` (:mod:`kb.tracking_kalman`, BoT-SORT's parametrisation) and the detections are assigned to them by the padded
-Kuhn-Munkres assignment of :mod:`kb.fusion.assignment`, with the pair energy
-``1 - IoU`` (the image-plane form of the spatial term; there is no appearance feature in
-MOTChallenge detections) and priced "missed" / "new" choices. Association runs in two
-stages by detection score (after ByteTrack, Zhang et al., ECCV 2022): confident
-detections first, against all tracks, including lost ones kept for ``max_lost``
-frames; then low-score detections, against the tracks still unmatched that were seen in
-the previous frame. A track is born from an unmatched confident detection and is
-reported only once it has ``min_hits`` matches, from its first frame on (the output is
-written once the whole file is read, so the first frames are kept). Gaps of at most
-``max_gap`` frames inside a track are filled by linear interpolation.
+filter on ``(cx, cy, w, h)`` (:mod:`kb.tracking_kalman`, BoT-SORT's parametrisation) and
+the detections are assigned to them by Kuhn-Munkres (``linear_sum_assignment``) with the
+pair energy ``1 - IoU`` (the image-plane form of the spatial term; MOTChallenge
+detections carry no appearance feature) and priced "missed" / "new" choices.
+Association runs in two stages by detection score (after ByteTrack, Zhang et al., ECCV
+2022): confident detections first, against all tracks, including lost ones kept for
+``max_lost`` frames; then low-score detections, against the confirmed tracks still
+unmatched that were seen in the previous frame; then the remaining confident detections
+against tentative tracks. A track is born from an unmatched confident detection and is
+reported only once it has ``min_hits`` consecutive matches (SORT, DeepSORT and OC-SORT's
+3), from its first frame on (the output is written once the whole file is read). A gap
+of at most ``max_gap`` frames inside a track is filled by linear interpolation only when
+the runs of consecutive matches on both sides each have ``min_hits`` frames, i.e. when
+the track re-found after the gap would have been confirmed on its own.
 
-Default parameters are ByteTrack's published defaults, not values fitted to any
-sequence (see ``docs/fusion.md``).
+Defaults are published defaults of those trackers, not values fitted to any sequence
+(``docs/fusion.md`` says which choices were checked against which data).
 """
 
 from __future__ import annotations
@@ -23,9 +26,9 @@ import logging
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.optimize import linear_sum_assignment
 
 from kb import tracking_kalman as kalman
-from kb.fusion.assignment import resolve_identities
 from kb.fusion.motfile import MotBoxes
 
 log = logging.getLogger(__name__)
@@ -35,7 +38,7 @@ __all__ = ["TrackerConfig", "iou_matrix", "track"]
 
 @dataclass(frozen=True, slots=True)
 class TrackerConfig:
-    """Parameters of :func:`track` (ByteTrack's defaults).
+    """Parameters of :func:`track` (published defaults, see the module docstring).
 
     Attributes
     ----------
@@ -48,7 +51,8 @@ class TrackerConfig:
         Largest ``1 - IoU`` accepted in the first stage, the second stage, and between
         tentative tracks and the remaining confident detections.
     min_hits : int
-        Matches needed before a track is reported.
+        Consecutive matches needed before a track is reported (a tentative track dies
+        at its first miss).
     max_lost : int
         Frames a lost track is kept for re-identification.
     max_gap : int
@@ -60,6 +64,8 @@ class TrackerConfig:
     fuse_score : bool
         First-stage pair energy ``1 - IoU * score`` instead of ``1 - IoU`` (ByteTrack's
         default outside MOT20): a less confident detection must overlap more.
+    gap_support : int or None
+        Consecutive matches needed on each side of a gap to fill it (None: ``min_hits``).
     """
 
     high_score: float = 0.5
@@ -68,12 +74,13 @@ class TrackerConfig:
     max_cost_high: float = 0.8
     max_cost_low: float = 0.5
     max_cost_tentative: float = 0.7
-    min_hits: int = 2
+    min_hits: int = 3
     max_lost: int = 30
     max_gap: int = 20
     backfill: bool = True
     detection_boxes: bool = False
     fuse_score: bool = True
+    gap_support: int | None = None
 
 
 def iou_matrix(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -91,17 +98,20 @@ def iou_matrix(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return inter / np.maximum(union, 1e-12)
 
 
-def _match(
-    track_box: np.ndarray, det_box: np.ndarray, max_cost: float, frame: int, score=None
-) -> np.ndarray:
-    """(K, 2) ``(track, detection)`` pairs with ``1 - IoU [* score] <= max_cost``, least total."""
-    if len(track_box) == 0 or len(det_box) == 0:
+def _match(cost: np.ndarray, max_cost: float) -> np.ndarray:
+    """(K, 2) ``(row, column)`` pairs of least total ``cost`` among those ``<= max_cost``.
+
+    The same optimum as a padded Kuhn-Munkres problem with "missed" and "new" prices of
+    ``max_cost / 2`` each (ByteTrack's ``lapjv(..., cost_limit=max_cost)``): a pair is
+    worth taking when cheaper than leaving both unmatched, i.e. a maximum-weight matching
+    with weights ``max_cost - cost``.
+    """
+    if cost.size == 0:
         return np.empty((0, 2), dtype=np.int64)
-    similarity = iou_matrix(track_box, det_box)
-    cost = 1.0 - (similarity if score is None else similarity * score[None, :])
-    cost[cost > max_cost] = np.inf
-    # a pair is worth taking when cheaper than missing the track and starting a new one
-    return resolve_identities(cost, max_cost / 2, max_cost / 2, frame=frame).pairs
+    weight = np.where(cost <= max_cost, max_cost - cost, 0.0)
+    rows, cols = linear_sum_assignment(weight, maximize=True)
+    ok = cost[rows, cols] <= max_cost
+    return np.stack([rows[ok], cols[ok]], axis=1)
 
 
 class _Tracks:
@@ -151,7 +161,8 @@ def _associate(tracks: _Tracks, box: np.ndarray, score: np.ndarray, cfg: Tracker
     for track_mask, det_mask, max_cost, fuse in passes:
         t_idx = np.flatnonzero(track_mask & free_t)
         d_idx = np.flatnonzero(det_mask & free_d)
-        m = _match(pred[t_idx], box[d_idx], max_cost, frame, score[d_idx] if fuse else None)
+        cost = 1.0 - iou_matrix(pred[t_idx], box[d_idx]) * (score[d_idx] if fuse else 1.0)
+        m = _match(cost, max_cost)
         t_sel, d_sel = t_idx[m[:, 0]], d_idx[m[:, 1]]
         free_t[t_sel] = False
         free_d[d_sel] = False
@@ -186,12 +197,31 @@ def _step(tracks: _Tracks, box: np.ndarray, score: np.ndarray, cfg: TrackerConfi
     )
 
 
-def _interpolate(frame: np.ndarray, ident: np.ndarray, box: np.ndarray, max_gap: int):
-    """Fill gaps of at most ``max_gap`` frames inside each track by linear interpolation."""
+def _run_lengths(f: np.ndarray, i: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Rows sorted by (ident, frame) -> consecutive-frame run length up to and from each row."""
+    n = len(f)
+    cont = np.zeros(n, dtype=bool)  # row k continues row k - 1's run
+    cont[1:] = (i[1:] == i[:-1]) & (f[1:] - f[:-1] == 1)
+    idx = np.arange(n)
+    start = np.maximum.accumulate(np.where(cont, 0, idx))
+    end = np.minimum.accumulate(np.where(np.append(cont[1:], False), n, idx)[::-1])[::-1]
+    return idx - start + 1, end - idx + 1
+
+
+def _interpolate(
+    frame: np.ndarray, ident: np.ndarray, box: np.ndarray, max_gap: int, support: int = 1
+):
+    """Fill gaps of at most ``max_gap`` frames inside each track by linear interpolation.
+
+    Only gaps with runs of at least ``support`` consecutive frames on both sides.
+    """
     new_f, new_i, new_b = [], [], []
     order = np.lexsort((frame, ident))
     f, i, b = frame[order], ident[order], box[order]
     gap = (i[1:] == i[:-1]) & (f[1:] - f[:-1] > 1) & (f[1:] - f[:-1] <= max_gap + 1)
+    if support > 1:
+        before, after = _run_lengths(f, i)
+        gap &= (before[:-1] >= support) & (after[1:] >= support)
     for k in np.flatnonzero(gap):
         steps = np.arange(f[k] + 1, f[k + 1])
         w = ((steps - f[k]) / (f[k + 1] - f[k]))[:, None]
@@ -264,7 +294,8 @@ def _report(rows_f, rows_k, rows_b, rows_s, cfg: TrackerConfig) -> MotBoxes:
     rank[key[np.sort(first)]] = np.arange(1, len(first) + 1)
     ident = rank[key]
     if cfg.max_gap > 0:
-        frame, ident, box, filled = _interpolate(frame, ident, box, cfg.max_gap)
+        support = cfg.min_hits if cfg.gap_support is None else cfg.gap_support
+        frame, ident, box, filled = _interpolate(frame, ident, box, cfg.max_gap, support)
         score = np.concatenate([score, np.zeros(int(filled.sum()))])
     log.debug("tracked %d boxes in %d tracks", len(frame), len(first))
     return MotBoxes(frame=frame.astype(np.int64), ident=ident, box=box, score=score)

@@ -85,9 +85,7 @@ def measurement_var(mean: np.ndarray, cov: np.ndarray) -> np.ndarray:
     return cov[:, :, 0, 0] + (STD_POSITION * _size(mean)) ** 2
 
 
-def update(
-    mean: np.ndarray, cov: np.ndarray, box: np.ndarray
-) -> tuple[np.ndarray, np.ndarray]:
+def update(mean: np.ndarray, cov: np.ndarray, box: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Correct K tracks with K measurements (K, 4) ``cx, cy, w, h``; returns new arrays."""
     s = measurement_var(mean, cov)  # (K, 4)
     k0, k1 = cov[:, :, 0, 0] / s, cov[:, :, 0, 1] / s  # gains of position and velocity

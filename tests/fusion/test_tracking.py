@@ -55,6 +55,46 @@ def test_gap_is_interpolated_and_can_be_disabled():
     assert len(gaps.frame) == len(gt.frame) - 4
 
 
+def test_gap_next_to_a_short_run_is_not_filled():
+    """A gap is bridged only when min_hits consecutive matches stand on both sides."""
+    gt = walkers()
+    # walker 2: frames 10-13 missing, 14-15 seen, 16-19 missing, then seen again
+    drop = (gt.ident == 2) & (
+        ((gt.frame >= 10) & (gt.frame < 14)) | ((gt.frame >= 16) & (gt.frame < 20))
+    )
+    dets = MotBoxes(gt.frame[~drop], gt.ident[~drop], gt.box[~drop], gt.score[~drop])
+    out = track(dets)
+    assert len(out.frame) == len(gt.frame) - 8  # the 2-frame run supports neither gap
+    out = track(dets, TrackerConfig(gap_support=2))
+    assert len(out.frame) == len(gt.frame)
+
+
+def test_match_is_the_padded_optimum():
+    """Same optimum as a brute force over all partial matchings priced max_cost/2 + max_cost/2."""
+    import itertools
+
+    from kb.tracking import _match
+
+    def padded_total(cost, pairs, max_cost):
+        n_pairs = len(pairs)
+        return sum(cost[i, j] for i, j in pairs) + (sum(cost.shape) - 2 * n_pairs) * max_cost / 2
+
+    rng = np.random.default_rng(0)
+    for _ in range(40):
+        cost = rng.uniform(0, 1.2, size=(int(rng.integers(1, 4)), int(rng.integers(1, 4))))
+        pairs = _match(cost, 0.8)
+        assert np.all(cost[pairs[:, 0], pairs[:, 1]] <= 0.8)
+        best = min(
+            padded_total(cost, list(zip(rows, cols, strict=True)), 0.8)
+            for k in range(min(cost.shape) + 1)
+            for rows in itertools.combinations(range(cost.shape[0]), k)
+            for cols in itertools.permutations(range(cost.shape[1]), k)
+            if all(cost[i, j] <= 0.8 for i, j in zip(rows, cols, strict=True))
+        )
+        assert padded_total(cost, pairs.tolist(), 0.8) == pytest.approx(best)
+    assert _match(np.zeros((0, 3)), 0.8).shape == (0, 2)
+
+
 def test_single_spurious_detection_is_not_reported():
     gt = walkers()
     box = np.vstack([gt.box, [[600, 10, 30, 60]]])
@@ -104,7 +144,7 @@ def test_cli_track(script_runner, tmp_path):
     out = tmp_path / "tracks.txt"
     result = script_runner.run(["beliefkb", "track", str(DATA / "det.txt"), "--out", str(out)])
     assert result.returncode == 0, result.stderr
-    assert result.stdout == "71 frames, 321 detections -> 14 tracks, 356 boxes\n"
+    assert result.stdout == "71 frames, 321 detections -> 10 tracks, 335 boxes\n"
     assert read_mot(out).frame.max() == 70
 
 
@@ -145,4 +185,4 @@ def test_tracker_on_dev_sequence_regression(bench_modules):
     mot_eval, _ = bench_modules
     dets, gt = read_mot(DATA / "det.txt"), read_mot(DATA / "gt.txt")
     m = mot_eval.evaluate(rows(gt), rows(track(dets)))
-    assert (round(m["MOTA"], 3), round(m["IDF1"], 3), m["IDSW"]) == (0.638, 0.708, 3)
+    assert (round(m["MOTA"], 3), round(m["IDF1"], 3), m["IDSW"]) == (0.669, 0.706, 3)
