@@ -95,8 +95,8 @@ def reidentify(feat: np.ndarray | None, pos: np.ndarray, candidates: np.ndarray,
                new_cost: float) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
     """Unmatched proposals that are unseen entities coming back: (entities (P,), proposals (P,)).
 
-    ``candidates`` (C,) index the entities that may come back, ``penalty`` (C,) is added
-    to their energy (e.g. to prefer objects known to be carried over resting ones that went
+    ``candidates`` (C,) index the entities that may come back, ``penalty`` (C,) or (C, M)
+    is added to their energy (``inf``: not this pair) (e.g. to prefer objects known to be carried over resting ones that went
     missing); ``feat_tilde`` (M, D) and ``world`` (M, 3) describe the unmatched proposals.
     One assignment of :func:`reidentification_energy` against ``new_cost`` (a birth);
     returned proposal indices are into the M unmatched proposals.
@@ -107,7 +107,8 @@ def reidentify(feat: np.ndarray | None, pos: np.ndarray, candidates: np.ndarray,
     if len(candidates) == 0 or len(world) == 0 or feat is None:
         return none, none
     d = np.linalg.norm(pos[candidates, None, :2] - world[None, :, :2], axis=2)
-    cost = reidentification_energy(feat[candidates], feat_tilde, d, gate, metres) + penalty[:, None]
+    pen = penalty[:, None] if penalty.ndim == 1 else penalty
+    cost = reidentification_energy(feat[candidates], feat_tilde, d, gate, metres) + pen
     if not np.isfinite(cost).any():
         return none, none
     result = resolve_identities(cost, 0.0, new_cost)

@@ -248,13 +248,15 @@ class JointFusion:
         """
         cand = ents.alive & (ents.hits >= self.cfg.confirm_hits)
         cand[pairs[:, 0]] = False
-        if not kind:
-            held = ents.holder > 0
-            cand &= held | (ents.missing >= self.cfg.reid_after)
         idx = np.flatnonzero(cand)
         if len(idx) == 0 or len(cols) == 0:
             return pairs, cols
-        penalty = np.zeros(len(idx)) if kind else np.where(ents.holder[idx] > 0, 0.0, self.cfg.reid_penalty)
+        penalty = np.zeros(len(idx))
+        if not kind:  # free and recently seen: only lifted, within reach of where it rested
+            lost = (ents.holder[idx] > 0) | (ents.missing[idx] >= self.cfg.reid_after)
+            d = np.linalg.norm(ents.pos[idx, None, :2] - world[None, cols, :2], axis=2)
+            penalty = np.where(lost, np.where(ents.holder[idx] > 0, 0.0, self.cfg.reid_penalty), 0.0)[:, None]
+            penalty = np.where(lost[:, None] | (d <= self.cfg.reach + self.cfg.gate), penalty, np.inf)
         gate = self.cfg.agent_appearance_gate if kind else self.cfg.appearance_gate
         ent, col = reidentify(ents.feat, ents.pos, idx, penalty, batch.feature[cols], world[cols], gate,
                               self.cfg.reid_metres, self.cfg.new_entity_cost)  # fmt: skip
