@@ -59,7 +59,9 @@ class Assignment:
 
 
 def _as_prices(value: float | np.ndarray, n: int, name: str) -> np.ndarray:
-    prices = np.broadcast_to(np.asarray(value, dtype=np.float64), (n,)).copy()
+    prices = np.asarray(value, dtype=np.float64)
+    if prices.shape != (n,):
+        prices = np.broadcast_to(prices, (n,)).copy()
     if np.isnan(prices).any():
         msg = f"resolve_identities: {name} contains NaN; expected finite prices or inf"
         raise IdentityResolutionError(msg)
@@ -175,16 +177,24 @@ def _decomposed(cost: np.ndarray, missed: np.ndarray, new: np.ndarray) -> Assign
     matched_p[cols] = True
     total = cost[rows, cols].sum() + missed[~matched_e].sum() + new[~matched_p].sum()
     return Assignment(
-        pairs=np.column_stack([rows, cols]).astype(np.int64),
+        pairs=_pairs(rows, cols),
         cost=float(total),
         unmatched_entities=np.flatnonzero(~matched_e),
         unmatched_proposals=np.flatnonzero(~matched_p),
     )
 
 
+def _pairs(rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
+    """(K, 2) int64 ``(entity, proposal)`` from (K,) entity and (K,) proposal indices."""
+    pairs = np.empty((len(rows), 2), dtype=np.int64)
+    pairs[:, 0] = rows
+    pairs[:, 1] = cols
+    return pairs
+
+
 def _collect(rows: np.ndarray, cols: np.ndarray, padded: np.ndarray, n: int, m: int) -> Assignment:
     real = (rows < n) & (cols < m)
-    pairs = np.column_stack([rows[real], cols[real]]).astype(np.int64)
+    pairs = _pairs(rows[real], cols[real])
     matched_e = np.zeros(n, dtype=bool)
     matched_e[pairs[:, 0]] = True
     matched_p = np.zeros(m, dtype=bool)
@@ -246,26 +256,32 @@ def resolve_views(
     counts = np.bincount(view[take] * n + best[take], minlength=1)
     if counts.max() <= 1:
         cols = np.flatnonzero(take)
-        return np.column_stack([best[cols], cols]).astype(np.int64), np.flatnonzero(~take)
+        return _pairs(best[cols], cols), np.flatnonzero(~take)
     bad_views = np.unique(np.flatnonzero(counts > 1) // n)
-    ok = take & ~np.isin(view, bad_views)
-    cols = np.flatnonzero(ok)
-    fast_pairs = np.column_stack([best[cols], cols]).astype(np.int64)
-    slow_pairs, _ = _per_view(cost, view, missed_cost, new_cost, frame, bad_views)
+    is_bad = np.zeros(int(view.max()) + 1, dtype=bool)
+    is_bad[bad_views] = True
+    cols = np.flatnonzero(take & ~is_bad[view])
+    fast_pairs = _pairs(best[cols], cols)
+    slow_pairs = _view_pairs(cost, view, missed_cost, new_cost, frame, bad_views)
     pairs = np.concatenate([fast_pairs, slow_pairs])
     matched = np.zeros(m, dtype=bool)
     matched[pairs[:, 1]] = True
     return pairs, np.flatnonzero(~matched)
 
 
-def _per_view(cost, view, missed_cost, new_cost, frame, views) -> tuple[np.ndarray, np.ndarray]:
-    """Solve the listed views one by one, each split into independent components."""
+def _view_pairs(cost, view, missed_cost, new_cost, frame, views) -> np.ndarray:  # type: ignore[no-untyped-def]
+    """(K, 2) optimal pairs of the listed views, solved one by one (split into components)."""
     pairs = [np.zeros((0, 2), dtype=np.int64)]
     for v in views.tolist():
         cols = np.flatnonzero(view == v)
         local = _components(cost[:, cols], missed_cost[:, v], new_cost[cols], v, frame)
-        pairs.append(np.column_stack([local[:, 0], cols[local[:, 1]]]))
-    out = np.concatenate(pairs).astype(np.int64)
+        pairs.append(_pairs(local[:, 0], cols[local[:, 1]]))
+    return np.concatenate(pairs)
+
+
+def _per_view(cost, view, missed_cost, new_cost, frame, views) -> tuple[np.ndarray, np.ndarray]:  # type: ignore[no-untyped-def]
+    """Solve the listed views one by one; returns their pairs and their unmatched proposals."""
+    out = _view_pairs(cost, view, missed_cost, new_cost, frame, views)
     matched = np.zeros(cost.shape[1], dtype=bool)
     matched[out[:, 1]] = True
     return out, np.flatnonzero(~matched & np.isin(view, views))

@@ -101,6 +101,8 @@ class CameraRig:
         self.centre = -np.einsum("vji,vj->vi", R, t)
         self.P = K @ np.concatenate([R, t[:, :, None]], axis=2)
         self.size = np.array([[c.width, c.height] for c in cameras], dtype=np.float64)  # type: ignore[attr-defined]
+        self._P3, self._P4 = self.P[:, :, :3], self.P[:, :, 3:]  # views, as in the product
+        self._width, self._height = self.size[:, 0:1].copy(), self.size[:, 1:2].copy()
 
     def __len__(self) -> int:
         return len(self.centre)
@@ -110,17 +112,23 @@ class CameraRig:
         # every pixel through every view's rays (V, M, 3), then each pixel's own view
         return (uv @ self._ray_uv + self._ray_1)[view, np.arange(len(uv))]
 
+    @staticmethod
+    def on_plane(c: np.ndarray, d: np.ndarray, z: float | np.ndarray) -> np.ndarray:
+        """(M, 3) points where rays from centres ``c`` (M, 3) along ``d`` (M, 3) meet plane(s) ``z``.
+
+        Rows whose ray does not meet the plane in front of the camera are NaN.
+        """
+        with np.errstate(divide="ignore", invalid="ignore"):
+            s = (z - c[:, 2]) / d[:, 2]
+        s[~(s > 0)] = np.nan
+        return c + s[:, None] * d
+
     def backproject(self, uv: np.ndarray, view: np.ndarray, z: float | np.ndarray) -> np.ndarray:
         """(M, 2) pixels of views ``view`` (M,) -> (M, 3) world points on plane(s) ``z``.
 
         Rows whose ray does not meet the plane in front of the camera are NaN.
         """
-        d = self.rays(uv, view)
-        c = self.centre[view]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            s = (z - c[:, 2]) / d[:, 2]
-        s[~(s > 0)] = np.nan
-        return c + s[:, None] * d
+        return self.on_plane(self.centre[view], self.rays(uv, view), z)
 
     def backproject_surfaces(
         self, uv: np.ndarray, view: np.ndarray, surfaces: np.ndarray, default_z: float
@@ -132,23 +140,29 @@ class CameraRig:
         regions; the first one along the ray (nearest the camera) is where the object
         rests. Rays meeting none fall back to the plane ``default_z``.
         """
-        world = self.backproject(uv, view, default_z)
-        if len(surfaces) == 0 or len(uv) == 0:
+        return self.surfaces_hit(self.centre[view], self.rays(uv, view), surfaces, default_z)
+
+    def surfaces_hit(
+        self, c: np.ndarray, d: np.ndarray, surfaces: np.ndarray, default_z: float
+    ) -> np.ndarray:
+        """:meth:`backproject_surfaces` of rays from ``c`` (M, 3) along ``d`` (M, 3)."""
+        world = self.on_plane(c, d, default_z)
+        if len(surfaces) == 0 or len(c) == 0:
             return world
-        c = self.centre[view]
-        d = self.rays(uv, view)
         with np.errstate(divide="ignore", invalid="ignore"):
             s = (surfaces[:, 4:5] - c[None, :, 2]) / d[None, :, 2]  # (S, M)
-        hit = c[None] + s[:, :, None] * d[None]  # (S, M, 3)
+        x = c[None, :, 0] + s * d[None, :, 0]  # (S, M): c + s d, one coordinate at a time
+        y = c[None, :, 1] + s * d[None, :, 1]
         inside = (
             (s > 0)
-            & (hit[:, :, 0] >= surfaces[:, 0:1]) & (hit[:, :, 0] <= surfaces[:, 2:3])
-            & (hit[:, :, 1] >= surfaces[:, 1:2]) & (hit[:, :, 1] <= surfaces[:, 3:4])
+            & (x >= surfaces[:, 0:1]) & (x <= surfaces[:, 2:3])
+            & (y >= surfaces[:, 1:2]) & (y <= surfaces[:, 3:4])
         )  # fmt: skip
         s = np.where(inside, s, np.inf)
         first = s.argmin(axis=0)
-        on_surface = np.isfinite(s[first, np.arange(len(uv))])
-        world[on_surface] = hit[first[on_surface], np.flatnonzero(on_surface)]
+        s_first = s[first, np.arange(len(c))]
+        on = np.flatnonzero(np.isfinite(s_first))
+        world[on] = c[on] + s_first[on, None] * d[on]
         return world
 
     def metres_per_pixel(
@@ -163,9 +177,9 @@ class CameraRig:
 
     def visible(self, points: np.ndarray) -> np.ndarray:
         """(V, N) bool: world points (N, 3) in front of each camera and inside its image."""
-        uvw = self.P[:, :, :3] @ points.T + self.P[:, :, 3:]  # (V, 3, N)
+        uvw = self._P3 @ points.T + self._P4  # (V, 3, N)
         depth = uvw[:, 2]
         with np.errstate(divide="ignore", invalid="ignore"):
-            uv = uvw[:, :2] / depth[:, None]
-        inside = (uv >= 0).all(axis=1) & (uv < self.size[:, :, None]).all(axis=1)
-        return (depth > 0) & inside
+            u = uvw[:, 0] / depth
+            v = uvw[:, 1] / depth
+        return (depth > 0) & (u >= 0) & (v >= 0) & (u < self._width) & (v < self._height)

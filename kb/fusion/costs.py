@@ -8,6 +8,16 @@ horizontal plane: the floor for agents; for objects, the first support surface o
 place map (``FusionConfig.surfaces``) the ray meets, else the plane ``object_z``. A carried object is
 taken to be hidden in the hand, so a proposal matched to a held object means it was put
 down: its E_ST is that of the transition held -> free.
+
+Speed without changing any value (``tests/fusion/test_energies.py`` compares every entry
+with the term-by-term computation through :func:`kb.fusion.energies.total_energy`): each
+pair's energy adds the same terms in the same order, so every float is the same. The
+proposals' rays are built once per frame and cut with every plane; one distance matrix
+per state option serves both E_S and E_{L_o} (the motion term measures the same
+distance); E_ST depends only on the entity's and the option's state, so it is a vector;
+E_C takes its logarithms per proposal and class, not per pair. Above ``SPARSE_PAIRS``
+pairs the terms are summed only over the pairs the gates allow (the others are ``inf``
+whatever their energy).
 """
 
 from __future__ import annotations
@@ -16,25 +26,18 @@ import logging
 from dataclasses import dataclass
 
 import numpy as np
+import scipy as sp
 
 from kb.fusion.batch import CameraRig, ViewBatch
-from kb.fusion.config import FusionConfig
-from kb.fusion.energies import (
-    EnergyTerms,
-    agent_motion_energy,
-    appearance_energy,
-    attribute_energy,
-    classification_energy,
-    detection_energy,
-    motion_energy,
-    spatial_energy,
-    total_energy,
-    transition_energy,
-)
+from kb.fusion.config import EnergyWeights, FusionConfig
+from kb.fusion.energies import P_FLOOR, appearance_energy, attribute_energy, detection_energy
 
 log = logging.getLogger(__name__)
 
-__all__ = ["CostInputs", "ObjectCost", "agent_cost", "object_cost"]
+__all__ = ["SPARSE_PAIRS", "CostInputs", "ObjectCost", "agent_cost", "object_cost"]
+
+#: Above this many (entity, proposal) pairs only the pairs within the gates are summed.
+SPARSE_PAIRS = 6000
 
 
 @dataclass(frozen=True, slots=True)
@@ -66,26 +69,46 @@ def _appearance(feat: np.ndarray | None, feat_tilde: np.ndarray, n: int) -> np.n
     return appearance_energy(feat, feat_tilde)
 
 
-def _beyond_reach(spatial: np.ndarray, missing: np.ndarray, moving: np.ndarray, cfg: FusionConfig):
-    """E_S of entities unseen for k frames, measured to the disc they could have walked.
-
-    Notes
-    -----
-    Deviation from Eq. (15): the last position of an agent (or of an object it carries)
-    unseen for ``k`` frames is stale; it may be anywhere within ``max_speed * k``, so the
-    distance counts only beyond that disc. Seen entities (k = 0) get the paper's E_S.
-    """
-    slack = np.where(moving, cfg.max_speed * missing, 0.0)
-    return np.maximum(spatial - slack[:, None], 0.0)
-
-
 def _finite(e: np.ndarray) -> np.ndarray:
-    """Energies of pairs whose proposal has no world point (NaN) become inf (forbidden)."""
+    """Energies of pairs whose proposal has no world point (NaN) become inf (forbidden), in place."""
     e[np.isnan(e)] = np.inf
     return e
 
 
-def agent_cost(x: CostInputs, cfg: FusionConfig):
+def _total(w: EnergyWeights, terms: tuple, shape: tuple[int, ...]) -> np.ndarray:  # type: ignore[type-arg]
+    """Weighted sum in :func:`kb.fusion.energies.total_energy`'s order and arithmetic.
+
+    ``terms`` = (motion, transition, appearance, spatial, attribute, detection,
+    classification), each None or broadcastable to ``shape``: starting from 0, each
+    ``weight * term`` is added in turn (``weight`` 1 adds the term itself, the same float).
+    """
+    weights = (w.motion, w.transition, w.appearance, w.spatial, w.attribute, w.detection,
+               w.classification)  # fmt: skip
+    energy = np.zeros(shape, dtype=np.float64)
+    for weight, term in zip(weights, terms, strict=True):
+        if term is not None and weight != 0.0:
+            energy += term if weight == 1.0 else weight * term
+    return energy
+
+
+def _rays(x: CostInputs) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Camera centres (M, 3), rays through the ground points (M, 3), rays one pixel lower (M, 3)."""
+    b = x.batch
+    return (x.rig.centre[b.view], x.rig.rays(b.uv, b.view),
+            x.rig.rays(b.uv + np.array([0.0, 1.0]), b.view))  # fmt: skip
+
+
+def _tolerance(x: CostInputs, c: np.ndarray, down: np.ndarray, world: np.ndarray,
+               z: float | np.ndarray, gate: float, gate_box: float) -> np.ndarray:  # fmt: skip
+    """(M,) the larger of ``gate`` and ``gate_box`` box heights back-projected on plane ``z``.
+
+    The back-projected pixel is :meth:`CameraRig.metres_per_pixel`, from the rays already built.
+    """
+    mpp = np.linalg.norm(x.rig.on_plane(c, down, z) - world, axis=1)
+    return np.maximum(gate, _finite(gate_box * x.batch.height * mpp))
+
+
+def agent_cost(x: CostInputs, cfg: FusionConfig):  # type: ignore[no-untyped-def]
     """Agents: E_{L_h} + E_A + E_S + E_D.
 
     Returns (cost (N, M), world (M, 3), new price (M,), tolerance (M,) metres): a pair
@@ -93,20 +116,17 @@ def agent_cost(x: CostInputs, cfg: FusionConfig):
     heights of back-projection at that proposal, is forbidden.
     """
     b = x.batch
-    world = x.rig.backproject(b.uv, b.view, 0.0)
+    c, d, down = _rays(x)
+    world = x.rig.on_plane(c, d, 0.0)
     n, m = len(x.pos), len(b)
     e_d = detection_energy(b.score)
-    spatial = _finite(spatial_energy(x.pos, b.uv, lambda _uv: world))  # f applied once above
-    spatial = _beyond_reach(spatial, x.missing, np.ones(n, dtype=bool), cfg)
-    terms = EnergyTerms(
-        agent_motion=agent_motion_energy(world, x.pos, cfg.tau),
-        appearance=_appearance(x.feat, b.feature, n),
-        spatial=spatial,
-        detection=e_d,
-    )
-    cost = total_energy(terms, cfg.weights, (n, m))
-    slack = cfg.gate_box * b.height * x.rig.metres_per_pixel(b.uv, b.view, 0.0, world)
-    tolerance = np.maximum(cfg.agent_gate, _finite(slack))
+    dist = sp.spatial.distance.cdist(x.pos, world)  # E_S before the slack, and E_{L_h}'s distance
+    motion = dist > cfg.tau
+    slack = cfg.max_speed * x.missing  # _beyond_reach: the disc an unseen agent could have walked
+    spatial = np.maximum(_finite(dist) - slack[:, None], 0.0)
+    terms = (motion, None, _appearance(x.feat, b.feature, n), spatial, None, e_d, None)
+    cost = _total(cfg.weights, terms, (n, m))
+    tolerance = _tolerance(x, c, down, world, 0.0, cfg.agent_gate, cfg.gate_box)
     cost[spatial > tolerance[None, :]] = np.inf
     return cost, world, cfg.new_entity_cost + cfg.weights.detection * e_d, tolerance
 
@@ -128,37 +148,103 @@ class ObjectCost:
     tolerance: np.ndarray
 
 
-def _option(x: CostInputs, cfg: FusionConfig, world: np.ndarray, s_next: np.ndarray,
-            expected: np.ndarray, kappa_prev: np.ndarray, shared: EnergyTerms) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
-    """(cost, E_S) of every pair if the object is at ``world`` in state ``s_next`` (M,)."""
-    n, m = len(x.pos), len(world)
-    spatial = _finite(
-        spatial_energy(expected, x.batch.uv, lambda _uv: world)
-    )  # f applied by caller
-    terms = EnergyTerms(
-        motion=motion_energy(world, x.pos, x.holder, x.kappa, kappa_prev, cfg.tau_object),
-        transition=transition_energy(s_next, x.holder, cfg.transition),
-        appearance=shared.appearance, spatial=spatial, attribute=shared.attribute,
-        detection=shared.detection, classification=shared.classification,
-    )  # fmt: skip
-    return total_energy(terms, cfg.weights, (n, m)), spatial
+@dataclass(frozen=True, slots=True)
+class _Shared:
+    """The terms that do not depend on the object's state, for all pairs or chosen ones.
+
+    ``appearance`` (N, M) or None; ``attr`` / ``attr_tilde`` (N, K) / (M, K) classes;
+    ``log_prob`` one (M, C_k) array of ``-log p`` per attribute key (E_C per class);
+    ``detection`` (M,).
+    """
+
+    appearance: np.ndarray | None
+    attr: np.ndarray
+    attr_tilde: np.ndarray
+    log_prob: tuple[np.ndarray, ...]
+    detection: np.ndarray
+
+    def attribute(self, r: np.ndarray | None = None, c: np.ndarray | None = None):  # type: ignore[no-untyped-def]
+        """E_Attr, (N, M), or (P,) for pairs ``r``, ``c`` (as :func:`attribute_energy`)."""
+        if not self.attr.shape[1]:
+            return None
+        if r is None:
+            return attribute_energy(self.attr, self.attr_tilde)
+        a, a_t = self.attr[r], self.attr_tilde[c]
+        return ((a != a_t) & (a >= 0) & (a_t >= 0)).any(axis=1).astype(np.float64)
+
+    def classification(self, r: np.ndarray | None = None, c: np.ndarray | None = None):  # type: ignore[no-untyped-def]
+        """E_C summed over keys, (N, M), or (P,) for pairs (as :func:`classification_energy`).
+
+        The keys are added one after the other, as ``np.sum(..., axis=0)`` of the stacked
+        per-key energies adds them (the same floats).
+        """
+        if not self.attr.shape[1]:
+            return None
+        total = None
+        for k, neg_log in enumerate(self.log_prob):
+            a = self.attr[:, k] if r is None else self.attr[r, k]
+            e = neg_log[:, np.maximum(a, 0)].T if r is None else neg_log[c, np.maximum(a, 0)]
+            e[a < 0] = 0.0
+            total = e if total is None else total + e
+        return total
+
+    def appearance_at(self, r: np.ndarray, c: np.ndarray) -> np.ndarray | None:
+        return None if self.appearance is None else self.appearance[r, c]
 
 
-def _shared_terms(x: CostInputs, cfg: FusionConfig) -> EnergyTerms:
-    """The terms that do not depend on the object's state: E_A, E_Attr, E_D, E_C."""
+def _shared_terms(x: CostInputs) -> _Shared:
     b = x.batch
     has_attr = bool(x.attr.shape[1])
-    e_c = (
-        [classification_energy(p, x.attr[:, k]) for k, p in enumerate(b.attr_prob)]
-        if has_attr
-        else []
-    )
-    return EnergyTerms(
+    return _Shared(
         appearance=_appearance(x.feat, b.feature, len(x.pos)),
-        attribute=attribute_energy(x.attr, b.attr) if has_attr else None,
+        attr=x.attr, attr_tilde=b.attr if has_attr else np.zeros((len(b), 0), np.int64),
+        log_prob=tuple(-np.log(np.maximum(p, P_FLOOR)) for p in b.attr_prob) if has_attr else (),
         detection=detection_energy(b.score),
-        classification=np.sum(e_c, axis=0) if e_c else None,
-    )
+    )  # fmt: skip
+
+
+def _option_cost(cfg: FusionConfig, dist: np.ndarray, trans: np.ndarray, forbid: np.ndarray,
+                 shared: _Shared, dense: tuple | None) -> np.ndarray:  # type: ignore[type-arg]  # fmt: skip
+    """(N, M) energy of one state option; ``dist`` its E_S (inf = no world point), forbidden = inf.
+
+    ``trans`` is the option's E_ST, (N, 1) or (N, M); ``forbid`` (N, M) bool the gate;
+    ``dense`` the shared (E_A, E_Attr, E_C) of all pairs, or None: only allowed pairs summed.
+    """
+    n, m = dist.shape
+    motion = dist > cfg.tau_object  # E_{L_o} (inf = no world point: forbidden anyway)
+    if dense is not None:
+        app, attr, cls = dense
+        terms = (motion, trans, app, dist, attr, shared.detection, cls)
+        cost = _total(cfg.weights, terms, (n, m))
+        cost[forbid] = np.inf
+        return cost
+    r, c = np.nonzero(~forbid)
+    t = trans[r, 0] if trans.shape[1] == 1 else trans[r, c]
+    terms = (motion[r, c], t, shared.appearance_at(r, c), dist[r, c], shared.attribute(r, c),
+             shared.detection[c], shared.classification(r, c))  # fmt: skip
+    cost = np.full((n, m), np.inf)
+    cost[r, c] = _total(cfg.weights, terms, (len(r),))
+    return cost
+
+
+def _holder_next(x: CostInputs, cfg: FusionConfig, world_held: np.ndarray):  # type: ignore[no-untyped-def]
+    """(M,) the agent nearest each proposal (+1) and (M,) whether it is within ``reach``."""
+    m = len(world_held)
+    if not len(x.kappa):
+        return np.zeros(m, np.int64), np.zeros(m, dtype=bool)
+    reach = np.linalg.norm(world_held[:, None, :2] - x.kappa[None, :, :2], axis=2)
+    reach[:, ~x.agent_alive] = np.inf
+    return reach.argmin(axis=1) + 1, reach.min(axis=1) <= cfg.reach
+
+
+def _transition(cfg: FusionConfig, holder: np.ndarray, any_agent: bool) -> tuple[np.ndarray, np.ndarray]:
+    """E_ST (:func:`kb.fusion.energies.transition_energy`) of the free and the held option, (N, 1) each.
+
+    The held option's ``s_{t+1}`` is an agent whenever there is one (else it is free too).
+    """
+    neg_log = -np.log(np.maximum(np.asarray(cfg.transition, dtype=np.float64), P_FLOOR))
+    rows = neg_log[(holder == 0).astype(np.int64)]  # (N, 2): columns free_next = 0, 1
+    return rows[:, 1:2], rows[:, 0:1] if any_agent else rows[:, 1:2]
 
 
 def object_cost(x: CostInputs, cfg: FusionConfig) -> ObjectCost:
@@ -175,27 +261,28 @@ def object_cost(x: CostInputs, cfg: FusionConfig) -> ObjectCost:
     m = len(b)
     held = x.holder > 0
     kappa_prev = np.concatenate([x.kappa_prev, x.kappa[len(x.kappa_prev) :]])
-    expected = x.pos.copy()
-    expected[held] += (x.kappa - kappa_prev)[x.holder[held] - 1]
-    world_free = x.rig.backproject_surfaces(b.uv, b.view, cfg.surfaces, cfg.object_z)
-    world_held = x.rig.backproject(b.uv, b.view, cfg.hand_z)
-    shared = _shared_terms(x, cfg)
-    cost_free, s_free = _option(
-        x, cfg, world_free, np.zeros(m, np.int64), expected, kappa_prev, shared
-    )
-    if len(x.kappa):
-        reach = np.linalg.norm(world_held[:, None, :2] - x.kappa[None, :, :2], axis=2)
-        reach[:, ~x.agent_alive] = np.inf
-        holder_next = reach.argmin(axis=1) + 1
-        near = reach.min(axis=1) <= cfg.reach
-    else:
-        holder_next, near = np.zeros(m, np.int64), np.zeros(m, dtype=bool)
-    cost_held, s_held = _option(x, cfg, world_held, holder_next, expected, kappa_prev, shared)
+    expected = x.pos.copy()  # a held object moves with its holder (E_{L_o} and E_S)
+    if held.any():
+        expected[held] += (x.kappa - kappa_prev)[x.holder[held] - 1]
+    c, d, down = _rays(x)
+    world_free = x.rig.surfaces_hit(c, d, cfg.surfaces, cfg.object_z)
+    world_held = x.rig.on_plane(c, d, cfg.hand_z)
+    holder_next, near = _holder_next(x, cfg, world_held)
     z = np.where(np.isfinite(world_free[:, 2]), world_free[:, 2], cfg.object_z)
-    slack = _finite(cfg.gate_box * b.height * x.rig.metres_per_pixel(b.uv, b.view, z, world_free))
-    tolerance = np.maximum(cfg.gate, slack)
-    cost_free[s_free > (tolerance[None, :] + np.where(held, cfg.reach, 0.0)[:, None])] = np.inf
-    cost_held[(s_held > tolerance[None, :] + cfg.reach) | ~near[None, :]] = np.inf
+    tolerance = _tolerance(x, c, down, world_free, z, cfg.gate, cfg.gate_box)
+    shared = _shared_terms(x)
+    dense = (
+        (shared.appearance, shared.attribute(), shared.classification())
+        if len(x.pos) * m <= SPARSE_PAIRS
+        else None
+    )
+    d_free = _finite(sp.spatial.distance.cdist(expected, world_free))
+    d_held = _finite(sp.spatial.distance.cdist(expected, world_held))
+    forbid_free = d_free > (tolerance[None, :] + np.where(held, cfg.reach, 0.0)[:, None])
+    forbid_held = (d_held > tolerance[None, :] + cfg.reach) | ~near[None, :]
+    trans_free, trans_held = _transition(cfg, x.holder, bool(len(x.kappa)))
+    cost_free = _option_cost(cfg, d_free, trans_free, forbid_free, shared, dense)
+    cost_held = _option_cost(cfg, d_held, trans_held, forbid_held, shared, dense)
     take_held = cost_held < cost_free
     return ObjectCost(
         cost=np.where(take_held, cost_held, cost_free),

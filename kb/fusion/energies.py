@@ -301,10 +301,13 @@ def attribute_energy(a: np.ndarray, a_tilde: np.ndarray) -> np.ndarray:
     array([[0., 1.],
            [1., 0.]])
     """
-    a = np.asarray(a, dtype=np.int64)[:, None, :]
-    a_tilde = np.asarray(a_tilde, dtype=np.int64)[None, :, :]
-    differs = (a != a_tilde) & (a >= 0) & (a_tilde >= 0)
-    return differs.any(axis=2).astype(np.float64)
+    a = np.asarray(a, dtype=np.int64)
+    a_tilde = np.asarray(a_tilde, dtype=np.int64)
+    differs = np.zeros((len(a), len(a_tilde)), dtype=bool)
+    for k in range(a.shape[1]):  # one (N, M) comparison per key: keys are few, pairs many
+        ak, bk = a[:, k], a_tilde[:, k]
+        differs |= (ak[:, None] != bk[None, :]) & (ak >= 0)[:, None] & (bk >= 0)[None, :]
+    return differs.astype(np.float64)
 
 
 def detection_energy(p: np.ndarray) -> np.ndarray:
