@@ -244,7 +244,7 @@ def fit_command(dataset: str | None, seed: int | None, scenes: int, frames: int,
     """
     from kb.fusion.fit import GRID, fit_params, save_params
     from perception.sim.dataset import iter_scenes
-    from queries.exp1 import run_set, table
+    from queries.exp1 import run_set, table, training_appearance
 
     spec, where = _scenes(dataset, seed, scenes, frames)
     train = list(iter_scenes(spec))
@@ -260,10 +260,12 @@ def fit_command(dataset: str | None, seed: int | None, scenes: int, frames: int,
             bar.update()
             return value
 
-        fit = fit_params([s.timeline.held_by for s in train], scored, [f"{where}: {n}" for n in names])
+        fit = fit_params([s.timeline.held_by for s in train], scored, [f"{where}: {n}" for n in names],
+                         appearance=training_appearance(train))
     save_params(out, fit)
     click.echo(f"fitted on scenes {', '.join(names)}: take_after {fit.config.take_after}, "
-               f"reach {fit.config.reach} -> {out}")  # fmt: skip
+               f"reach {fit.config.reach}, appearance gates {fit.config.appearance_gate:.3f} / "
+               f"{fit.config.agent_appearance_gate:.3f} -> {out}")  # fmt: skip
 
 
 COMMANDS: list[click.Command] = [track_command, fit_command]

@@ -119,6 +119,11 @@ class FusionConfig:
         Frames a free object must have been missing before a proposal elsewhere may re-identify it.
     reid_penalty : float
         Extra energy of re-identifying a free missing object (held ones are preferred).
+    merge_held : bool
+        Two young look-alike entities held by the same agent for ``merge_after`` frames are one.
+    sticky_holder : bool
+        A seen held object keeps its holder while the holder is within ``reach`` (no
+        frame-to-frame flips between two people standing close).
     """
 
     weights: EnergyWeights = field(default_factory=EnergyWeights)
@@ -151,6 +156,8 @@ class FusionConfig:
     reid_metres: float = 2.0
     reid_after: int = 30
     reid_penalty: float = 1.0
+    sticky_holder: bool = True
+    merge_held: bool = True
 
 
 def fit_transition_probabilities(sequences: Iterable[np.ndarray], alpha: float = 1.0) -> np.ndarray:

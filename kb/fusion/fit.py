@@ -1,8 +1,9 @@
 """Fitting the fusion's parameters on training scenes, and the ``params.json`` they live in.
 
 :func:`fit_params` learns E_ST's transition probabilities from the true held-by
-sequences of the training scenes (:func:`kb.fusion.config.fit_transition_probabilities`),
-then picks, by a small grid, the thresholds that matter most for held-by inference
+sequences of the training scenes (:func:`kb.fusion.config.fit_transition_probabilities`)
+and the appearance gates of objects and agents from their training detections
+(:func:`kb.fusion.identity.fit_appearance_gate`), then picks, by a small grid, the thresholds that matter most for held-by inference
 (``take_after``: frames an object must stay missing at a hand before it is held;
 ``reach``: how near a person must be) by the score a caller supplies (Experiment 1
 accuracy on the training scenes' queries, see ``queries/exp1.py``). Evaluation scenes
@@ -26,10 +27,11 @@ import numpy as np
 
 from kb.errors import BeliefKBError
 from kb.fusion.config import FusionConfig, fit_transition_probabilities
+from kb.fusion.identity import fit_appearance_gate
 
 log = logging.getLogger(__name__)
 
-__all__ = ["GRID", "FitResult", "fit_params", "load_params", "save_params"]
+__all__ = ["GRID", "Appearance", "FitResult", "fit_params", "load_params", "save_params"]
 
 #: The thresholds searched by :func:`fit_params` (``take_after`` frames, ``reach`` metres).
 GRID: tuple[tuple[int, float], ...] = ((8, 0.8), (15, 0.8), (25, 0.8), (15, 0.6), (15, 1.0))
@@ -42,7 +44,19 @@ FIELDS = (
     "gate",
     "birth_score",
     "confirm_hits",
+    "appearance_gate",
+    "agent_appearance_gate",
 )
+
+
+@dataclass(frozen=True, slots=True)
+class Appearance:
+    """Training detections for the appearance gates: (K, D) features and (K,) int identities each."""
+
+    object_feature: np.ndarray
+    object_identity: np.ndarray
+    agent_feature: np.ndarray
+    agent_identity: np.ndarray
 
 
 @dataclass(frozen=True, slots=True)
@@ -56,16 +70,23 @@ class FitResult:
 
 def fit_params(held_by: Iterable[np.ndarray], evaluate: Callable[[FusionConfig], float],
                train: Sequence[str], grid: Sequence[tuple[int, float]] = GRID,
-               base: FusionConfig | None = None) -> FitResult:  # fmt: skip
+               base: FusionConfig | None = None,
+               appearance: Appearance | None = None) -> FitResult:  # fmt: skip
     """Fit E_ST on ``held_by`` ((T, O) int, -1 = free, one per training scene), then the grid.
 
-    ``evaluate(config)`` scores a configuration on the training scenes (higher is
-    better); the best grid point is kept (ties: the earlier point).
+    ``appearance`` (optional) gives the training detections' features and true identities
+    (objects: their look; agents: the person) from which the appearance gates are fitted
+    before the grid. ``evaluate(config)`` scores a configuration on the training scenes
+    (higher is better); the best grid point is kept (ties: the earlier point).
     """
     seqs = [col + 1 for hb in held_by for col in np.asarray(hb).T]
     if not seqs:
         raise BeliefKBError("fit: no training scenes given; expected at least one scene")
     cfg = replace(base or FusionConfig(), transition=fit_transition_probabilities(seqs))
+    if appearance is not None:
+        cfg = replace(cfg, appearance_gate=fit_appearance_gate(appearance.object_feature, appearance.object_identity),
+                      agent_appearance_gate=fit_appearance_gate(appearance.agent_feature, appearance.agent_identity))  # fmt: skip
+        log.info("fit: appearance gates objects %.3f, agents %.3f", cfg.appearance_gate, cfg.agent_appearance_gate)
     scores = []
     for take_after, reach in grid:
         s = float(evaluate(replace(cfg, take_after=int(take_after), reach=float(reach))))

@@ -184,11 +184,31 @@ class JointFusion:
         if state is not None and world_held is not None and len(pairs):
             s_pair = state[pairs[:, 0], pairs[:, 1]]
             s_pair[n_matched:] = 0  # reclaimed: put down, free
+            if self.cfg.sticky_holder:
+                s_pair = self._sticky(pairs[:, 0], s_pair, world_held[pairs[:, 1]])
             pos[: len(pairs)] = np.where(
                 s_pair[:, None] > 0, world_held[pairs[:, 1]], pos[: len(pairs)]
             )
             self._states(pairs[:, 0], s_pair)
         return self._update(ents, ids, pos, batch.feature[props])
+
+    def _sticky(self, ent: np.ndarray, s_pair: np.ndarray, hand: np.ndarray) -> np.ndarray:
+        """A held object stays with its holder while the holder is within ``reach`` of it.
+
+        The pair energy names the agent nearest the proposal; when two people stand close
+        that flips from frame to frame, and a wrong holder drags the object's expected
+        position away (its next detection then goes to another entity). A hand-over is
+        rare (E_ST prices free/held only), so the current holder is kept when it can be.
+        """
+        prev = self.objects.holder[ent]
+        swap = np.flatnonzero((s_pair > 0) & (prev > 0) & (prev != s_pair))
+        if len(swap) == 0:
+            return s_pair
+        d = np.linalg.norm(hand[swap, :2] - self.agents.pos[prev[swap] - 1, :2], axis=1)
+        ok = (d <= self.cfg.reach) & self.agents.alive[prev[swap] - 1]
+        out = s_pair.copy()
+        out[swap[ok]] = prev[swap[ok]]
+        return out
 
     def _states(self, ent: np.ndarray, s_pair: np.ndarray) -> None:
         """Held-by state of each matched object: the state of its cheapest pair (any view)."""
@@ -329,6 +349,9 @@ class JointFusion:
     def _merge(self) -> None:
         """Two confirmed free objects seen closer than ``merge_dist`` for ``merge_after`` frames are one.
 
+        So are two held by the same agent (``merge_held``); in both cases only if they pass
+        the appearance gate.
+
         The younger joins the older, if it is itself new (seen in at most ``merge_after`` +
         ``confirm_hits`` + 20 frames): a duplicate just born beside an entity, not an object
         with a history that was put where another one's stale entity rests (a swap).
@@ -338,9 +361,13 @@ class JointFusion:
         detection took the entity's place for a frame) does not split its history.
         """
         objs = self.objects
-        live = np.flatnonzero(objs.alive & (objs.holder == 0) & (objs.hits >= self.cfg.confirm_hits))
+        live = np.flatnonzero(objs.alive & (objs.hits >= self.cfg.confirm_hits))
         d = np.linalg.norm(objs.pos[live, None, :] - objs.pos[None, live, :], axis=2)
-        i, j = np.nonzero(np.triu(d < self.cfg.merge_dist, k=1))
+        h = objs.holder[live]
+        near = (d < self.cfg.merge_dist) & (h[:, None] == 0) & (h[None, :] == 0)
+        if self.cfg.merge_held:  # two entities in one hand
+            near |= (h[:, None] > 0) & (h[:, None] == h[None, :])
+        i, j = np.nonzero(np.triu(near, k=1))
         close = {(a, b): self._close.get((a, b), 0) + 1 for a, b in zip(live[i].tolist(), live[j].tolist(), strict=True)}
         self._close = close
         for (a, b), n in close.items():
