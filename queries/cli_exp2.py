@@ -58,7 +58,13 @@ def _scenes_from_dir(root: Path):  # type: ignore[no-untyped-def]
 @click.option("--truth", is_flag=True, help="UPPER BOUND: ground-truth tracks instead of the detections.")
 @click.option("--json", "json_out", type=click.Path(dir_okay=False), help="Summary JSON to write.")
 @click.option("--failures", type=click.Path(dir_okay=False), help="JSON list of the wrong answers.")
-def bench_exp2(dataset, single_dataset, seed, scenes, frames, n_multi, n_single, truth, json_out, failures):  # type: ignore[no-untyped-def]
+@click.option("--single-scenes", type=int, default=6, show_default=True,
+              help="Single-view paper scripts built from --seed (5: without fig5_milk_seen, as before).")
+@click.option("--sampling", type=click.Choice(["sally-anne", "all"]), default="sally-anne", show_default=True,
+              help="sally-anne: belief queries about moved objects, spread over beliefs, a fifth helping "
+                   "overall; all: the earlier sampling (any object, a fifth helping per scene).")
+def bench_exp2(dataset, single_dataset, seed, scenes, frames, n_multi, n_single, truth, json_out, failures,
+               single_scenes, sampling):  # type: ignore[no-untyped-def]
     """Experiment 2: multi-view and single-view belief and helping queries.
 
     \b
@@ -70,15 +76,17 @@ def bench_exp2(dataset, single_dataset, seed, scenes, frames, n_multi, n_single,
     multi = (_scenes_from_dir(Path(dataset)) if dataset
              else iter_scenes(DatasetSpec(scenes=scenes, views=4, seed=seed, frames=frames)))  # fmt: skip
     single = (_scenes_from_dir(Path(single_dataset)) if single_dataset
-              else iter_scenes(DatasetSpec(scenes=5, views=1, seed=seed, frames=2506, single_view=True)))
-    summary, rows = run_exp2(multi, single, seed, truth, n_multi, n_single)
+              else iter_scenes(DatasetSpec(scenes=single_scenes, views=1, seed=seed, frames=2506, single_view=True)))
+    summary, rows = run_exp2(multi, single, seed, truth, n_multi, n_single, sampling)
+    summary["sampling"] = sampling
     summary["source"] = "ground-truth tracks (upper bound)" if truth else "detections -> fusion -> events -> rules"
     click.echo(json.dumps(summary, indent=2, sort_keys=True))
     if json_out:
         _write_json(json_out, {k: summary[k] for k in ("multi_view", "single_view")})
     if failures:
         _write_json(failures, [{"scene": r.scene, "kind": r.kind, "query": repr(r.query), "expected": r.expected,
-                                "answer": r.answer} for r in rows if not r.correct])  # fmt: skip
+                                "answer": r.answer, "diagnosis": r.diagnosis, "needs_state": r.needs_state}
+                                for r in rows if not r.correct])  # fmt: skip
 
 
 @click.command("ask-box")

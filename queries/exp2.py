@@ -26,6 +26,7 @@ import numpy as np
 
 from perception.sim.beliefs import true_token
 from queries.boxquery import BoxQA
+from queries.exp2_diagnose import EntityTruth, classify
 from queries.exp2_parse import parse_from_fusion, parse_from_truth, places_of
 
 log = logging.getLogger(__name__)
@@ -46,6 +47,8 @@ class Outcome:
     answer: str
     correct: bool
     random: float
+    diagnosis: str = ""
+    needs_state: bool = False
 
 
 def iou(a, b) -> float:  # type: ignore[no-untyped-def]
@@ -68,14 +71,26 @@ def _lookalikes(scene, o: int) -> list[int]:  # type: ignore[no-untyped-def]
     return [j for j, s in enumerate(w.objects) if s.appearance == w.objects[o].appearance]
 
 
-def _belief_candidates(scene, rng, views: list[int], n: int, per_agent_view: bool):  # type: ignore[no-untyped-def]
-    """Yield (o, a, k_o, t_o, k_h, t_h, t_q, place, false?) from ground truth, n draws tried."""
+def _moved(scene) -> np.ndarray:
+    """(T, O) bool: object o has left its initial place (held or elsewhere) at or before t."""
+    tl = scene.timeline
+    changed = (tl.held_by >= 0) | (tl.place_of != tl.place_of[0])
+    return np.maximum.accumulate(changed, axis=0)
+
+
+def _belief_candidates(scene, rng, views: list[int], n: int, per_agent_view: bool,  # type: ignore[no-untyped-def]
+                       sampling: str = "sally-anne"):
+    """Yield (o, a, k_o, t_o, k_h, t_h, t_q, place, false?) from ground truth, n draws tried.
+
+    ``sampling="sally-anne"``: only objects that have been moved by ``t_q`` (the question
+    of the Sally-Anne task); ``"all"``: any object (the harness before 2026-12-13)."""
     tl, w = scene.timeline, scene.world
     T, O = tl.held_by.shape
+    moved = _moved(scene) if sampling == "sally-anne" else np.ones((T, O), dtype=bool)
     for _ in range(n):
         o, a, t_q = int(rng.integers(O)), int(rng.integers(len(w.agents))), int(rng.integers(T))
         tok = scene.beliefs.location(w.agents[a].name, w.objects[o].name, t_q)
-        if tok is None or tok[0] != "at":
+        if tok is None or tok[0] != "at" or not moved[t_q, o]:
             continue
         k_o = int(rng.choice(views))
         vis_o = np.flatnonzero(scene.truths[k_o].obj_vis[:, o] >= VIS)
@@ -115,18 +130,39 @@ def _belief_outcomes(scene, qa: BoxQA, picks: list[tuple], kind_of: Callable) ->
     queries = [(k_o, t_o, bo, k_h, t_h, bh, t_q)
                for (o, a, k_o, t_o, k_h, t_h, t_q, *_), bo, bh in zip(picks, boxes_q, boxes_h, strict=True)]
     answers = qa.multi_view(queries)
+    truth = EntityTruth(scene, qa.parse)
     out = []
     for (o, a, _k, _to, _kh, _th, t_q, place, false), q, ans in zip(picks, queries, answers, strict=True):
         boxes, rnd = _expected_boxes(scene, o, place, t_q)
         ok = _judge(ans, place, boxes)
         exp = f"{w.agents[a].name} believes {w.objects[o].name} at {place} ({len(boxes)} boxes)"
+        why = ""
+        if not ok:
+            lo, la = qa.locate_object(q[0], q[1], q[2]), qa.locate_agent(q[3], q[4], q[5])
+            why = (f"{classify(ans, place, w.objects[o].name, w.agents[a].name, lo, la, truth)}; "
+                   f"located {lo}={truth.obj(lo)} {la}={truth.agent(la)}; answered {ans.obj}={truth.obj(ans.obj)}")
         out.append(Outcome(scene.name, kind_of(false), q, exp, f"view {ans.view} box {ans.box}: {ans.why}",
-                           ok, rnd))  # fmt: skip
+                           ok, rnd, why))  # fmt: skip
     return out
 
 
-def _stratified(cands: Iterator[tuple], n: int) -> list[tuple]:
-    """Up to n picks, half false beliefs when there are enough of them."""
+def _diverse(cands: list[tuple], n: int) -> list[tuple]:
+    """Up to n candidates, round-robin over (object, agent, believed place): the first draw of
+    every such belief, then the second, ... (so one long-held belief does not fill a scene)."""
+    by: dict[tuple, list[tuple]] = {}
+    for c in cands:
+        by.setdefault((c[0], c[1], c[7]), []).append(c)
+    out: list[tuple] = []
+    depth = 0
+    while len(out) < n and any(len(v) > depth for v in by.values()):
+        out += [v[depth] for v in by.values() if len(v) > depth][: n - len(out)]
+        depth += 1
+    return out
+
+
+def _stratified(cands: Iterator[tuple], n: int, diverse: bool = True) -> list[tuple]:
+    """Up to n picks, half false beliefs when there are enough of them; distinct
+    (object, agent, t_q); with ``diverse``, spread over distinct beliefs (:func:`_diverse`)."""
     false, true = [], []
     seen = set()
     for c in cands:
@@ -135,19 +171,25 @@ def _stratified(cands: Iterator[tuple], n: int) -> list[tuple]:
             continue
         seen.add(key)
         (false if c[-1] else true).append(c)
-    n_false = min(len(false), n // 2)
-    return false[:n_false] + true[: n - n_false]
+    take = _diverse if diverse else (lambda rows, k: rows[:k])
+    picked_false = take(false, n // 2)
+    return picked_false + take(true, n - len(picked_false))
 
 
-def score_multi_view(scenes, n_queries: int, seed: int, truth: bool = False) -> list[Outcome]:  # type: ignore[no-untyped-def]
+def _split(n: int, k: int) -> list[int]:
+    """n spread over k parts, the first ones one larger."""
+    return [n // k + (1 if i < n % k else 0) for i in range(k)] if k else []
+
+
+def score_multi_view(scenes, n_queries: int, seed: int, truth: bool = False,  # type: ignore[no-untyped-def]
+                     sampling: str = "sally-anne") -> list[Outcome]:
     """Multi-view queries spread evenly over the scenes."""
     scenes = list(scenes)
     out: list[Outcome] = []
-    for i, scene in enumerate(scenes):
-        n = n_queries // len(scenes) + (1 if i < n_queries % len(scenes) else 0)
+    for i, (scene, n) in enumerate(zip(scenes, _split(n_queries, len(scenes)), strict=True)):
         rng = np.random.default_rng([seed, i, 2])
         views = list(range(len(scene.world.cameras)))
-        picks = _stratified(_belief_candidates(scene, rng, views, 4000, False), n)
+        picks = _stratified(_belief_candidates(scene, rng, views, 4000, False, sampling), n, sampling != "all")
         qa = _qa(scene, truth)
         out += _belief_outcomes(scene, qa, picks, lambda f: "multi_view")
     return out
@@ -158,8 +200,9 @@ def _qa(scene, truth: bool) -> BoxQA:  # type: ignore[no-untyped-def]
     return BoxQA(scene.world, parse, scene.objects, scene.poses)
 
 
-def gt_should_give(scene, a: int, x: int, t: int) -> int | None:  # type: ignore[no-untyped-def]
-    """The semantics' ``should_give`` (docs/semantics.md, Helping) under the true beliefs."""
+def gt_should_give(scene, a: int, x: int, t: int, states: bool = True) -> int | None:  # type: ignore[no-untyped-def]
+    """The semantics' ``should_give`` (docs/semantics.md, Helping) under the true beliefs
+    (``states=False``: as if objects' mutable states, a milk box's content, were not known)."""
     tl, w = scene.timeline, scene.world
     agent = w.agents[a].name
     site = true_token(tl, x, t)
@@ -168,7 +211,7 @@ def gt_should_give(scene, a: int, x: int, t: int) -> int | None:  # type: ignore
     if scene.beliefs.location(agent, w.objects[x].name, t) != site:
         alts = sorted((w.objects[j].name, j) for j in like if scene.beliefs.location(agent, w.objects[j].name, t) == site)
         intended = alts[0][1] if alts else x
-    keys = [k for k, _ in w.objects[intended].attributes if k not in ("colour", "material")]
+    keys = [k for k, _ in w.objects[intended].attributes if states and k not in ("colour", "material")]
     wanted = {k: scene.beliefs.value(agent, w.objects[intended].name, k, t, tl.attributes_at(intended, 0)[k])
               for k in keys}  # fmt: skip
     suitable = [j for j in _lookalikes(scene, intended) if tl.held_by[t, j] < 0
@@ -188,9 +231,9 @@ def gt_should_give(scene, a: int, x: int, t: int) -> int | None:  # type: ignore
     return min(suitable, key=dist)
 
 
-def _helping_picks(scene, rng, n: int) -> list[tuple[int, int, int]]:  # type: ignore[no-untyped-def]
-    """(agent, target, t_q) with the arm out towards the target, the person and the answer
-    visible in view 0."""
+def _helping_cands(scene) -> list[tuple[int, int, int, int]]:  # type: ignore[no-untyped-def]
+    """(agent, target, t_q, give) with the arm out towards the target (from 16 frames into the
+    reach until the grasp), the person and the object to give visible in view 0."""
     tl, w, vt = scene.timeline, scene.world, scene.truths[0]
     cands = []
     for e in scene.events:
@@ -203,14 +246,28 @@ def _helping_picks(scene, rng, n: int) -> list[tuple[int, int, int]]:  # type: i
             give = gt_should_give(scene, a, x, t)
             if give is not None and vt.agent_vis[t, a] >= 0.5 and vt.obj_vis[t, give] >= VIS:
                 cands.append((a, x, t, give))
+    return cands
+
+
+def _helping_picks(scene, rng, n: int, cands: list | None = None) -> list[tuple[int, int, int, int]]:  # type: ignore[no-untyped-def]
+    """Up to n of :func:`_helping_cands`, drawn without replacement, in frame order."""
+    cands = _helping_cands(scene) if cands is None else cands
     if not cands:
         return []
     idx = rng.choice(len(cands), size=min(n, len(cands)), replace=False)
     return [cands[i] for i in sorted(idx.tolist())]
 
 
+def needs_state(scene, a: int, x: int, t: int) -> bool:  # type: ignore[no-untyped-def]
+    """Whether the helping answer depends on objects' mutable state (a milk box emptied):
+    :func:`gt_should_give` differs when states are ignored. The simulator's detector reports
+    no content, so such an answer cannot be read from the detections."""
+    return gt_should_give(scene, a, x, t) != gt_should_give(scene, a, x, t, states=False)
+
+
 def _helping_outcomes(scene, qa: BoxQA, picks) -> list[Outcome]:  # type: ignore[no-untyped-def]
     w, vt = scene.world, scene.truths[0]
+    truth = EntityTruth(scene, qa.parse)
     out = []
     for a, x, t, give in picks:
         b_h = tuple(float(v) for v in vt.agent_box[t, a])
@@ -219,25 +276,60 @@ def _helping_outcomes(scene, qa: BoxQA, picks) -> list[Outcome]:  # type: ignore
         ok = ans.box is not None and ans.view == 0 and iou(ans.box, truth_box) > 0.5
         like = [j for j in _lookalikes(scene, x) if scene.timeline.held_by[t, j] < 0]
         exp = f"{w.agents[a].name} reaches {w.objects[x].name}: give {w.objects[give].name} {truth_box}"
+        why = "" if ok else f"agent {ans.agent}={truth.agent(ans.agent)}; give {ans.obj}={truth.obj(ans.obj)}"
         out.append(Outcome(scene.name, "helping", (b_h, t), exp, f"box {ans.box}: {ans.why}", ok,
-                           (give in like) / max(len(like), 1)))  # fmt: skip
+                           (give in like) / max(len(like), 1), why, needs_state(scene, a, x, t)))  # fmt: skip
     return out
 
 
-def score_single_view(scenes, n_queries: int, seed: int, truth: bool = False) -> list[Outcome]:  # type: ignore[no-untyped-def]
-    """Single-view belief (40 %% true, 40 %% false where available) and helping (20 %%) queries."""
+def score_single_view(scenes, n_queries: int, seed: int, truth: bool = False,  # type: ignore[no-untyped-def]
+                      sampling: str = "sally-anne") -> list[Outcome]:
+    """Single-view helping (a fifth of the queries, spread over the scenes that have a reach
+    to ask about) and belief queries (the rest, spread over every scene; half false beliefs
+    where available). ``sampling="all"``: the harness before 2026-12-13 (a fifth helping per
+    scene, belief about any object)."""
     scenes = list(scenes)
+    rngs = [np.random.default_rng([seed, i, 1]) for i in range(len(scenes))]
+    if sampling == "all":
+        per_scene = _split(n_queries, len(scenes))
+        helping = [_helping_picks(sc, rng, n // 5) for sc, rng, n in zip(scenes, rngs, per_scene, strict=True)]
+    else:
+        pools = [_helping_cands(sc) for sc in scenes]
+        with_reach = [i for i, p in enumerate(pools) if p]
+        quota = dict(zip(with_reach, _split(n_queries // 5, len(with_reach)), strict=True))
+        helping = [_helping_picks(sc, rng, quota.get(i, 0), pool)
+                   for i, (sc, rng, pool) in enumerate(zip(scenes, rngs, pools, strict=True))]  # fmt: skip
+    cands = [list(_belief_candidates(sc, rng, [0], 4000, True, sampling)) for sc, rng in zip(scenes, rngs, strict=True)]
+    if sampling == "all":
+        n_belief = [n - len(h) for n, h in zip(per_scene, helping, strict=True)]
+    else:  # every scene its share, the share of scenes with too few candidates to the others
+        room = [len(_stratified(iter(c), n_queries)) for c in cands]
+        n_belief = _fill(n_queries - sum(len(h) for h in helping), room)
     out: list[Outcome] = []
-    for i, scene in enumerate(scenes):
-        n = n_queries // len(scenes) + (1 if i < n_queries % len(scenes) else 0)
-        rng = np.random.default_rng([seed, i, 1])
-        n_help = n // 5
-        helping = _helping_picks(scene, rng, n_help)
-        picks = _stratified(_belief_candidates(scene, rng, [0], 4000, True), n - len(helping))
+    for scene, c, h, n in zip(scenes, cands, helping, n_belief, strict=True):
+        picks = _stratified(iter(c), n, sampling != "all")
         qa = _qa(scene, truth)
         out += _belief_outcomes(scene, qa, picks, lambda f: "false_belief" if f else "true_belief")
-        out += _helping_outcomes(scene, qa, helping)
+        out += _helping_outcomes(scene, qa, h)
     return out
+
+
+def _fill(n: int, room: list[int]) -> list[int]:
+    """n spread as evenly as possible over parts of capacity ``room``.
+
+    >>> _fill(10, [0, 2, 50])
+    [0, 2, 8]
+    """
+    got = [0] * len(room)
+    while n > 0:
+        open_ = [i for i in range(len(room)) if got[i] < room[i]]
+        if not open_:
+            break
+        for i, k in zip(open_, _split(n, len(open_)), strict=True):
+            add = min(k, room[i] - got[i])
+            got[i] += add
+            n -= add
+    return got
 
 
 def _acc(rows: list[Outcome]) -> float | None:
@@ -245,20 +337,25 @@ def _acc(rows: list[Outcome]) -> float | None:
 
 
 def summarise(multi: list[Outcome], single: list[Outcome]) -> dict:
-    """The harness's JSON summary (layout of the issue)."""
+    """The harness's JSON summary (layout of the issue), plus the helping queries whose answer
+    needs a perceived state change (``helping_needs_state``: how many) and the single-view
+    accuracy without them (``overall_perceivable``)."""
     by = {k: [r for r in single if r.kind == k] for k in ("true_belief", "false_belief", "helping")}
+    seeable = [r for r in single if not r.needs_state]
     return {
         "multi_view": {"joint": _acc(multi), "random": float(np.mean([r.random for r in multi])) if multi else None,
                        "queries": len(multi)},
         "single_view": {**{k: _acc(v) for k, v in by.items()}, "overall": _acc(single),
                         "random": float(np.mean([r.random for r in single])) if single else None,
-                        "queries": len(single)},
+                        "queries": len(single), "helping_needs_state": len(single) - len(seeable),
+                        "overall_perceivable": _acc(seeable)},
     }  # fmt: skip
 
 
-def run_exp2(multi_scenes, single_scenes, seed: int, truth: bool = False,
-             n_multi: int = 200, n_single: int = 100) -> tuple[dict, list[Outcome]]:  # type: ignore[no-untyped-def]
-    """Score both parts; returns the summary and every outcome."""
-    multi = score_multi_view(multi_scenes, n_multi, seed, truth) if n_multi else []
-    single = score_single_view(single_scenes, n_single, seed, truth) if n_single else []
+def run_exp2(multi_scenes, single_scenes, seed: int, truth: bool = False, n_multi: int = 200,  # type: ignore[no-untyped-def]
+             n_single: int = 100, sampling: str = "sally-anne") -> tuple[dict, list[Outcome]]:
+    """Score both parts; returns the summary and every outcome (``sampling``: see
+    :func:`score_single_view`)."""
+    multi = score_multi_view(multi_scenes, n_multi, seed, truth, sampling) if n_multi else []
+    single = score_single_view(single_scenes, n_single, seed, truth, sampling) if n_single else []
     return summarise(multi, single), multi + single

@@ -35,6 +35,16 @@ PELVIS = 18
 NOOP_FRAMES = 0
 #: Re-identify people by appearance before extracting events (see queries/exp2_reid.py).
 REID = True
+#: Unseen put-downs: an ``at`` run right after a ``held`` run with fewer than
+#: ``UNSEEN_DETECTIONS`` detections of the object in its first ``UNSEEN_FRAMES`` frames (put
+#: into a basket or box, out of the cameras' sight) rests on the place nearest where it was
+#: last held (its mean position over the last ``HAND_FRAMES`` held frames), if that place is
+#: within ``PUT_REACH`` metres (horizontal distance to its region); the fusion's own resting
+#: position of an unseen object is a guess (docs/experiment2.md).
+UNSEEN_FRAMES = 60
+UNSEEN_DETECTIONS = 3
+HAND_FRAMES = 10
+PUT_REACH = 0.35
 #: Appearance vocabulary of the voted attributes: detector label as ``kind``.
 CLASSES = {"colour": COLOURS, "material": MATERIALS, "kind": LABELS}
 
@@ -142,6 +152,40 @@ def _vote(scene, assigned: np.ndarray, n_ent: int) -> dict[int, dict[str, str]]:
             for e, d in probs.items() if e < n_ent}  # fmt: skip
 
 
+def _region_distance(xy: np.ndarray, regions: list[Place]) -> np.ndarray:
+    """(P,) horizontal distance (m) from point ``xy`` (2,) to each place's region (0 inside)."""
+    box = np.array([[p.x0, p.y0, p.x1, p.y1] for p in regions], dtype=np.float64)
+    dx = np.maximum(np.maximum(box[:, 0] - xy[0], xy[0] - box[:, 2]), 0.0)
+    dy = np.maximum(np.maximum(box[:, 1] - xy[1], xy[1] - box[:, 3]), 0.0)
+    return np.hypot(dx, dy)
+
+
+def unseen_puts(runs: list[StateRun], res, regions: list[Place]) -> list[StateRun]:  # type: ignore[no-untyped-def]
+    """``runs`` with the place of unseen put-downs taken from the last held positions
+    (see ``UNSEEN_FRAMES``); other runs unchanged."""
+    obj = res.assigned[res.assigned[:, 2] == 0]
+    seen = {e: np.unique(obj[obj[:, 4] == e, 1]) for e in np.unique(obj[:, 4]).tolist()}
+    out = list(runs)
+    for i in range(1, len(out)):
+        prev, cur = out[i - 1], out[i]
+        if prev.entity != cur.entity or prev.relation != "held" or cur.relation != "at":
+            continue
+        frames = seen.get(cur.entity, np.zeros(0, dtype=np.int64))
+        n_seen = int(np.count_nonzero((frames >= cur.start) & (frames < cur.start + UNSEEN_FRAMES)))
+        if n_seen >= UNSEEN_DETECTIONS:
+            continue
+        rows = np.flatnonzero((res.entity == cur.entity) & (res.frame >= prev.end - HAND_FRAMES) & (res.frame < prev.end))
+        if len(rows) == 0:
+            continue
+        d = _region_distance(res.position[rows, :2].mean(axis=0), regions)
+        best = int(d.argmin())
+        if d[best] <= PUT_REACH and regions[best].name != cur.value:
+            log.debug("entity %d: unseen put at frame %d on %s, not %s", cur.entity, cur.start,
+                      regions[best].name, cur.value)
+            out[i] = replace(cur, value=regions[best].name)
+    return out
+
+
 def _agent_rooms(scene, res, n_ag: int, gap: int = 45) -> np.ndarray:  # type: ignore[no-untyped-def]
     """(T, A) room of each joint agent on frames it is detected in some view; unseen gaps of
     up to ``gap`` frames keep the previous room, longer ones count as out of every room
@@ -189,7 +233,7 @@ def parse_from_fusion(scene, config: FusionConfig | None = None, reid: bool = RE
     agent_names = tuple(f"agent{j}" if j in confirmed_a else "" for j in range(n_ag))
     regions, specs = places_of(scene.world)
     keep = np.array([bool(names[e]) for e in res.entity], dtype=bool)
-    runs = [r for r in state_runs(res, regions, scene.n_frames - 1) if names[r.entity]]
+    runs = [r for r in unseen_puts(state_runs(res, regions, scene.n_frames - 1), res, regions) if names[r.entity]]
     runs = [r for r in runs if r.relation == "at" or agent_names[int(r.value[5:])]]
     obj_names = tuple(n for n in names if n)
     index = {n: i for i, n in enumerate(obj_names)}

@@ -24,7 +24,7 @@ def test_box_query_with_truth_tracks_reads_the_true_belief(sally) -> None:
     from queries.exp2 import _belief_candidates, _stratified
 
     rng = np.random.default_rng(0)
-    picks = _stratified(_belief_candidates(sally, rng, [0], 3000, True), 6)
+    picks = _stratified(_belief_candidates(sally, rng, [0], 3000, True, "all"), 6)
     assert picks
     vt = sally.truths[0]
     qa = BoxQA(sally.world, parse_from_truth(sally), sally.objects)
@@ -47,7 +47,7 @@ def test_gt_should_give_follows_the_semantics_for_the_milk_scene() -> None:
 
 
 def test_harness_on_a_short_scene_counts_every_query(sally) -> None:
-    summary, rows = run_exp2([], [sally], seed=0, truth=True, n_multi=0, n_single=10)
+    summary, rows = run_exp2([], [sally], seed=0, truth=True, n_multi=0, n_single=10, sampling="all")
     single = summary["single_view"]
     assert single["queries"] == len(rows) == 10
     kinds = {r.kind for r in rows}
@@ -88,3 +88,32 @@ def test_predecessor_is_the_lookalike_last_seen_where_the_object_was_born() -> N
     qa = SimpleNamespace(parse=parse)
     assert BoxQA._predecessor(qa, "o1") == "o0"
     assert BoxQA._predecessor(qa, "o3") is None
+
+
+def test_sally_anne_sampling_asks_about_moved_objects_and_spreads_over_beliefs() -> None:
+    import numpy as np
+
+    from queries.exp2 import _belief_candidates, _moved, _stratified
+
+    scene = build_scene("fig3_twin_cups", seed=0, views=1)
+    rng = np.random.default_rng(0)
+    picks = _stratified(_belief_candidates(scene, rng, [0], 3000, True), 12)
+    assert picks
+    moved = _moved(scene)
+    assert all(moved[t_q, o] for o, _, _, _, _, _, t_q, *_ in picks)
+    beliefs = [(o, a, place) for o, a, *_, place, _false in picks]
+    # round-robin over beliefs: no belief is asked twice before every belief is asked once
+    first_repeat = next((i for i, b in enumerate(beliefs) if b in beliefs[:i]), len(beliefs))
+    assert len(set(beliefs[:first_repeat])) == first_repeat
+
+
+def test_single_view_helping_quota_and_state_flag() -> None:
+    seen, unseen = (build_scene(n, seed=0, views=1) for n in ("fig5_milk_seen", "fig5_milk_unseen"))
+    summary, rows = run_exp2([], [seen, unseen], seed=0, truth=True, n_multi=0, n_single=10)
+    helping = [r for r in rows if r.kind == "helping"]
+    assert summary["single_view"]["queries"] == len(rows) == 10
+    assert {r.scene for r in helping} == {"fig5_milk_seen", "fig5_milk_unseen"} and len(helping) == 2
+    # only the box emptied unseen needs the content to be perceived
+    assert [r.needs_state for r in helping if r.scene == "fig5_milk_unseen"] == [True]
+    assert [r.needs_state for r in helping if r.scene == "fig5_milk_seen"] == [False]
+    assert summary["single_view"]["helping_needs_state"] == 1

@@ -61,3 +61,31 @@ def test_truth_parse_of_paper_scene_matches_its_events(name: str) -> None:
                    (576, "put(h01,m00,basket1)"), (719, "enter(h00,room1)")]
     kb = KB.from_scenario(ex.scenario)
     assert [a.bindings for a in kb.ask("believes(h00, at(m00, P))", explain=False)] == [{"P": "box1"}]
+
+
+def test_unseen_put_rests_where_the_object_was_last_held() -> None:
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from kb.fusion import Place
+    from kb.fusion.states import StateRun
+    from queries.exp2_parse import unseen_puts
+
+    places = [Place("table1", 1.7, 1.5, 3.3, 2.5, 0.75), Place("basket1", 4.35, 1.85, 4.65, 2.15, 0.03)]
+    # entity 0 held over frames 0-19 ending above the basket, then "at table1" (the fusion's
+    # guess) with no detection: put into the basket unseen. Entity 1: the same, but seen
+    # on the table after the put, so its place stands.
+    frame = np.tile(np.arange(40), 2)
+    entity = np.repeat([0, 1], 40)
+    pos = np.zeros((80, 3))
+    pos[:, :2] = [4.2, 2.0]
+    pos[20:40, :2] = [3.3, 1.45]
+    pos[60:80, :2] = [3.3, 1.45]
+    seen1 = np.column_stack([np.zeros(20), np.arange(20, 40), np.zeros(20), np.zeros(20), np.ones(20)])
+    res = SimpleNamespace(frame=frame, entity=entity, position=pos, assigned=seen1.astype(np.int64))
+    runs = [StateRun(0, "held", "agent0", 0, 20), StateRun(0, "at", "table1", 20, 40),
+            StateRun(1, "held", "agent0", 0, 20), StateRun(1, "at", "table1", 20, 40)]
+    out = unseen_puts(runs, res, places)
+    assert [(r.relation, r.value) for r in out] == [("held", "agent0"), ("at", "basket1"),
+                                                    ("held", "agent0"), ("at", "table1")]
