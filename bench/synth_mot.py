@@ -141,12 +141,20 @@ class _Clutter:
         return boxes, np.concatenate([rng.beta(5, 2, len(ghost)), rng.beta(4, 2, len(part))])
 
 
-def detections_from_gt(gt: MotBoxes, seed: int) -> MotBoxes:
-    """Synthetic detections of a real ground truth (real trajectories, simulated detector)."""
-    rng = np.random.default_rng(seed)
+def detections_from_gt(gt: MotBoxes, seed: int, regime: str = "basic") -> MotBoxes:
+    """Synthetic detections of a real ground truth (real trajectories, simulated detector).
+
+    ``regime`` "basic" or "clutter" (camera effects of "moving" do not apply here).
+    """
+    r = REGIMES[regime]
+    rng, clutter = np.random.default_rng(seed), _Clutter(r, np.random.default_rng([seed, 1]))
     det_f, det_b, det_s = [], [], []
     for t in range(gt.n_frames):
-        boxes, scores = _detect_frame(gt.box[gt.frame == t], rng)
+        b = gt.box[gt.frame == t]
+        boxes, scores = _detect_frame(b, rng, r.miss)
+        if regime != "basic":
+            extra_b, extra_s = clutter.frame(b, 0.0)
+            boxes, scores = np.vstack([boxes, extra_b]), np.concatenate([scores, extra_s])
         keep = scores >= 0.3
         det_f += [t] * int(keep.sum())
         det_b += boxes[keep].tolist()

@@ -11,10 +11,11 @@ Association runs in two stages by detection score (after ByteTrack, Zhang et al.
 unmatched that were seen in the previous frame; then the remaining confident detections
 against tentative tracks. A track is born from an unmatched confident detection and is
 reported only once it has ``min_hits`` consecutive matches (SORT, DeepSORT and OC-SORT's
-3), from its first frame on (the output is written once the whole file is read). A gap
-of at most ``max_gap`` frames inside a track is filled by linear interpolation only when
-the runs of consecutive matches on both sides each have ``min_hits`` frames, i.e. when
-the track re-found after the gap would have been confirmed on its own.
+3), from that match on, as those online trackers do (``backfill`` reports it from its
+first frame, which the offline output would allow). The same standard holds for a track
+re-found after a gap: a run of consecutive matches shorter than ``min_hits`` is not
+reported (a re-association that would not have confirmed a new track), and gaps of at
+most ``max_gap`` frames between the remaining runs are filled by linear interpolation.
 
 Defaults are published defaults of those trackers, not values fitted to any sequence
 (``docs/fusion.md`` says which choices were checked against which data).
@@ -58,14 +59,16 @@ class TrackerConfig:
     max_gap : int
         Longest gap (frames) filled by interpolation; 0 disables it.
     backfill : bool
-        Report a confirmed track from its first frame (True) or from its ``min_hits``-th.
+        Report a confirmed track from its first frame (True) or, as the online trackers
+        SORT, ByteTrack and OC-SORT do, from its ``min_hits``-th match (False).
     detection_boxes : bool
         Report the matched detection's box (True) or the Kalman posterior (False).
     fuse_score : bool
         First-stage pair energy ``1 - IoU * score`` instead of ``1 - IoU`` (ByteTrack's
         default outside MOT20): a less confident detection must overlap more.
-    gap_support : int or None
-        Consecutive matches needed on each side of a gap to fill it (None: ``min_hits``).
+    min_run : int or None
+        Shortest run of consecutive matches that is reported (None: ``min_hits``); a
+        shorter run after a gap is dropped, and the gaps around it are then filled as one.
     """
 
     high_score: float = 0.5
@@ -77,10 +80,10 @@ class TrackerConfig:
     min_hits: int = 3
     max_lost: int = 30
     max_gap: int = 20
-    backfill: bool = True
+    backfill: bool = False
     detection_boxes: bool = False
     fuse_score: bool = True
-    gap_support: int | None = None
+    min_run: int | None = None
 
 
 def iou_matrix(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -208,20 +211,12 @@ def _run_lengths(f: np.ndarray, i: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return idx - start + 1, end - idx + 1
 
 
-def _interpolate(
-    frame: np.ndarray, ident: np.ndarray, box: np.ndarray, max_gap: int, support: int = 1
-):
-    """Fill gaps of at most ``max_gap`` frames inside each track by linear interpolation.
-
-    Only gaps with runs of at least ``support`` consecutive frames on both sides.
-    """
+def _interpolate(frame: np.ndarray, ident: np.ndarray, box: np.ndarray, max_gap: int):
+    """Fill gaps of at most ``max_gap`` frames inside each track by linear interpolation."""
     new_f, new_i, new_b = [], [], []
     order = np.lexsort((frame, ident))
     f, i, b = frame[order], ident[order], box[order]
     gap = (i[1:] == i[:-1]) & (f[1:] - f[:-1] > 1) & (f[1:] - f[:-1] <= max_gap + 1)
-    if support > 1:
-        before, after = _run_lengths(f, i)
-        gap &= (before[:-1] >= support) & (after[1:] >= support)
     for k in np.flatnonzero(gap):
         steps = np.arange(f[k] + 1, f[k + 1])
         w = ((steps - f[k]) / (f[k + 1] - f[k]))[:, None]
@@ -272,7 +267,12 @@ def track(detections: MotBoxes, config: TrackerConfig | None = None) -> MotBoxes
 
 
 def _report(rows_f, rows_k, rows_b, rows_s, cfg: TrackerConfig) -> MotBoxes:
-    """Keep tracks with ``min_hits`` matches, renumber them, fill gaps."""
+    """Keep tracks with ``min_hits`` matches, renumber them, drop short runs, fill gaps.
+
+    Runs of consecutive matches shorter than ``min_run`` are dropped before gaps are
+    filled; without ``backfill`` the first ``min_hits - 1`` matches of each track (before
+    it was confirmed) are then left out.
+    """
     empty = MotBoxes(np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros((0, 4)), np.zeros(0))
     if not rows_f:
         return empty
@@ -280,12 +280,6 @@ def _report(rows_f, rows_k, rows_b, rows_s, cfg: TrackerConfig) -> MotBoxes:
     box, score = np.concatenate(rows_b).reshape(-1, 4), np.concatenate(rows_s)
     hits = np.bincount(key, minlength=1) if len(key) else np.zeros(1, np.int64)
     keep = hits[key] >= cfg.min_hits
-    if not cfg.backfill:
-        order = np.lexsort((frame, key))
-        nth = np.empty(len(key), dtype=np.int64)
-        starts = np.searchsorted(key[order], key[order])
-        nth[order] = np.arange(len(key)) - starts
-        keep &= nth >= cfg.min_hits - 1
     frame, key, box, score = frame[keep], key[keep], box[keep], score[keep]
     if len(key) == 0:
         return empty
@@ -293,9 +287,21 @@ def _report(rows_f, rows_k, rows_b, rows_s, cfg: TrackerConfig) -> MotBoxes:
     rank = np.empty(key.max() + 1, dtype=np.int64)
     rank[key[np.sort(first)]] = np.arange(1, len(first) + 1)
     ident = rank[key]
+    order = np.lexsort((frame, ident))
+    nth = np.empty(len(ident), dtype=np.int64)  # index of each match within its track
+    nth[order] = np.arange(len(ident)) - np.searchsorted(ident[order], ident[order])
+    min_run = cfg.min_hits if cfg.min_run is None else cfg.min_run
+    if min_run > 1:
+        before, after = _run_lengths(frame[order], ident[order])
+        long_run = np.empty(len(ident), dtype=bool)
+        long_run[order] = before + after - 1 >= min_run
+        frame, ident, box, score, nth = (a[long_run] for a in (frame, ident, box, score, nth))
     if cfg.max_gap > 0:
-        support = cfg.min_hits if cfg.gap_support is None else cfg.gap_support
-        frame, ident, box, filled = _interpolate(frame, ident, box, cfg.max_gap, support)
+        frame, ident, box, filled = _interpolate(frame, ident, box, cfg.max_gap)
         score = np.concatenate([score, np.zeros(int(filled.sum()))])
+        nth = np.concatenate([nth, np.full(int(filled.sum()), cfg.min_hits)])
+    if not cfg.backfill:
+        late = nth >= cfg.min_hits - 1
+        frame, ident, box, score = frame[late], ident[late], box[late], score[late]
     log.debug("tracked %d boxes in %d tracks", len(frame), len(first))
     return MotBoxes(frame=frame.astype(np.int64), ident=ident, box=box, score=score)

@@ -72,6 +72,7 @@ def predict(mean: np.ndarray, cov: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     size = _size(mean)
     mean = mean.copy()
     mean[:, :4] += mean[:, 4:]
+    mean[:, 2:4] = np.maximum(mean[:, 2:4], 1.0)  # a box keeps a positive size (px)
     p00, p01, p11 = cov[:, :, 0, 0], cov[:, :, 0, 1], cov[:, :, 1, 1]
     out = np.empty_like(cov)
     out[:, :, 0, 0] = p00 + 2 * p01 + p11 + (STD_POSITION * size) ** 2

@@ -33,7 +33,7 @@ def track_command(detections: str, out: str, max_gap: int) -> None:
 
     \b
     $ beliefkb track tests/data/mot15/TUD-Campus/det.txt --out /tmp/tracks.txt
-    71 frames, 321 detections -> 10 tracks, 335 boxes
+    71 frames, 321 detections -> 10 tracks, 308 boxes
     """
     from kb.fusion.motfile import read_mot, write_mot
     from kb.tracking import TrackerConfig, track
