@@ -252,6 +252,12 @@ def track(detections: MotBoxes, config: TrackerConfig | None = None) -> MotBoxes
     cfg = config or TrackerConfig()
     order = np.argsort(detections.frame, kind="stable")
     frame, box, score = detections.frame[order], detections.box[order], detections.score[order]
+    if len(score) and (score.min() < 0.0 or score.max() > 1.0):
+        # not probabilities (e.g. a detector's raw margins): treat every detection as
+        # confident, as SORT does, rather than compare them with probability thresholds
+        log.warning("detection scores span [%g, %g], not [0, 1]: scores ignored",
+                    score.min(), score.max())  # fmt: skip
+        score = np.ones_like(score)
     n_frames = detections.n_frames
     bounds = np.searchsorted(frame, np.arange(n_frames + 1))
     tracks = _Tracks()

@@ -111,6 +111,18 @@ def test_single_spurious_detection_is_not_reported():
     assert sorted(set(out.ident.tolist())) == [1, 2, 3]
 
 
+def test_scores_outside_unit_interval_are_ignored(caplog):
+    """Raw detector margins (not probabilities) count as confident detections."""
+    gt = walkers()
+    dets = MotBoxes(gt.frame, np.full(len(gt.frame), -1), gt.box, np.full(len(gt.frame), 0.2))
+    assert len(track(dets).frame) == 0  # below the birth score: nothing starts
+    raw = MotBoxes(dets.frame, dets.ident, dets.box, np.full(len(gt.frame), 12.0))
+    ones = MotBoxes(dets.frame, dets.ident, dets.box, np.ones(len(gt.frame)))
+    out = track(raw)
+    assert np.array_equal(out.box, track(ones).box)
+    assert "not [0, 1]" in caplog.text
+
+
 def test_empty_input():
     empty = MotBoxes(np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros((0, 4)), np.zeros(0))
     assert len(track(empty).frame) == 0
