@@ -37,7 +37,9 @@ HIP_Z = 0.9  # metres, height of the point matched to a person's box centre
 SNAP_PX = 12.0
 MATCH_IOU = 0.3  # a query box and a detection of the same thing
 #: Step 2 fallback: without a belief about the located entity, ask about its predecessors.
-PREDECESSORS = True  # snapping an answer to a detected box, pixels
+PREDECESSORS = True
+#: A predecessor's track ends at most this many frames after its successor's birth.
+PREDECESSOR_OVERLAP = 30
 
 
 @dataclass(frozen=True, slots=True)
@@ -240,8 +242,9 @@ class BoxQA:
 
     def _predecessor(self, obj: str) -> str | None:
         """The look-alike entity that was last seen nearest where ``obj`` was born, before
-        its birth: the same physical object under an earlier identity (a track broken by a
-        carry or an occlusion). None if no look-alike was live before."""
+        its birth, and whose track ended then (within ``PREDECESSOR_OVERLAP`` frames): the
+        same physical object under an earlier identity (a track broken by a carry or an
+        occlusion). None if no look-alike track ended there."""
         names = self.parse.names
         e = names.index(obj)
         rows = np.flatnonzero(self.parse.entity == e)
@@ -252,9 +255,10 @@ class BoxQA:
         for x, name in enumerate(names):
             if not name or x == e or self.parse.attrs[name] != attrs:
                 continue
-            sel = np.flatnonzero((self.parse.entity == x) & (self.parse.frame <= born))
-            if len(sel) == 0:
-                continue
+            rows_x = self.parse.entity == x
+            sel = np.flatnonzero(rows_x & (self.parse.frame <= born))
+            if len(sel) == 0 or self.parse.frame[rows_x].max() > born + PREDECESSOR_OVERLAP:
+                continue  # not live before, or still live after: another object
             last = sel[np.argmax(self.parse.frame[sel])]
             d = float(np.linalg.norm(self.parse.position[last, :2] - start[:2]))
             if best is None or d < best[0]:

@@ -45,6 +45,11 @@ UNSEEN_FRAMES = 60
 UNSEEN_DETECTIONS = 3
 HAND_FRAMES = 10
 PUT_REACH = 0.35
+#: Unseen while held: a ``held`` run in which the object goes undetected for at least
+#: ``UNSEEN_FRAMES`` frames while its holder is detected on at least ``HOLDER_SEEN`` of
+#: them was put down where it was last seen (nearest place within ``PUT_REACH``); a
+#: carried object next to a visible person is seen (docs/experiment2.md).
+HOLDER_SEEN = 0.5
 #: Appearance vocabulary of the voted attributes: detector label as ``kind``.
 CLASSES = {"colour": COLOURS, "material": MATERIALS, "kind": LABELS}
 
@@ -177,12 +182,53 @@ def unseen_puts(runs: list[StateRun], res, regions: list[Place]) -> list[StateRu
         rows = np.flatnonzero((res.entity == cur.entity) & (res.frame >= prev.end - HAND_FRAMES) & (res.frame < prev.end))
         if len(rows) == 0:
             continue
-        d = _region_distance(res.position[rows, :2].mean(axis=0), regions)
-        best = int(d.argmin())
-        if d[best] <= PUT_REACH and regions[best].name != cur.value:
-            log.debug("entity %d: unseen put at frame %d on %s, not %s", cur.entity, cur.start,
-                      regions[best].name, cur.value)
-            out[i] = replace(cur, value=regions[best].name)
+        place = _nearest_place(res.position[rows, :2].mean(axis=0), regions)
+        if place is not None and place != cur.value:
+            log.debug("entity %d: unseen put at frame %d on %s, not %s", cur.entity, cur.start, place, cur.value)
+            out[i] = replace(cur, value=place)
+    return out
+
+
+def _nearest_place(xy: np.ndarray, regions: list[Place]) -> str | None:
+    d = _region_distance(xy, regions)
+    best = int(d.argmin())
+    return regions[best].name if d[best] <= PUT_REACH else None
+
+
+def _split_held(run: StateRun, res, obj_frames: np.ndarray, holder_frames: np.ndarray,  # type: ignore[no-untyped-def]
+                regions: list[Place]) -> list[StateRun]:
+    """A held run cut where its object is unseen while the holder is seen (put down)."""
+    seen = obj_frames[(obj_frames >= run.start) & (obj_frames < run.end)]
+    if len(seen) == 0:
+        return [run]
+    out, cur = [], run.start
+    for a, b in zip(seen.tolist(), [*seen[1:].tolist(), run.end], strict=True):
+        if b - a - 1 < UNSEEN_FRAMES:
+            continue
+        gap = np.count_nonzero((holder_frames > a) & (holder_frames < b))
+        row = np.flatnonzero((res.entity == run.entity) & (res.frame == a))
+        place = _nearest_place(res.position[row[0], :2], regions) if len(row) else None
+        if gap < HOLDER_SEEN * (b - a - 1) or place is None:
+            continue
+        out += [replace(run, start=cur, end=a + 1), StateRun(run.entity, "at", place, a + 1, b)]
+        cur = b
+    if cur < run.end:
+        out.append(replace(run, start=cur, end=run.end))
+    return out
+
+
+def unseen_holds(runs: list[StateRun], res, regions: list[Place]) -> list[StateRun]:  # type: ignore[no-untyped-def]
+    """``runs`` with held runs split where the object was put down unseen (``HOLDER_SEEN``)."""
+    obj = res.assigned[res.assigned[:, 2] == 0]
+    ag = res.assigned[res.assigned[:, 2] == 1]
+    out: list[StateRun] = []
+    for r in runs:
+        if r.relation != "held" or not r.value.startswith("agent"):
+            out.append(r)
+            continue
+        obj_frames = np.unique(obj[obj[:, 4] == r.entity, 1])
+        holder_frames = np.unique(ag[ag[:, 4] == int(r.value[5:]), 1])
+        out += _split_held(r, res, obj_frames, holder_frames, regions)
     return out
 
 
@@ -233,7 +279,8 @@ def parse_from_fusion(scene, config: FusionConfig | None = None, reid: bool = RE
     agent_names = tuple(f"agent{j}" if j in confirmed_a else "" for j in range(n_ag))
     regions, specs = places_of(scene.world)
     keep = np.array([bool(names[e]) for e in res.entity], dtype=bool)
-    runs = [r for r in unseen_puts(state_runs(res, regions, scene.n_frames - 1), res, regions) if names[r.entity]]
+    runs = unseen_holds(unseen_puts(state_runs(res, regions, scene.n_frames - 1), res, regions), res, regions)
+    runs = [r for r in runs if names[r.entity]]
     runs = [r for r in runs if r.relation == "at" or agent_names[int(r.value[5:])]]
     obj_names = tuple(n for n in names if n)
     index = {n: i for i, n in enumerate(obj_names)}

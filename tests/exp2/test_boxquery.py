@@ -117,3 +117,22 @@ def test_single_view_helping_quota_and_state_flag() -> None:
     assert [r.needs_state for r in helping if r.scene == "fig5_milk_unseen"] == [True]
     assert [r.needs_state for r in helping if r.scene == "fig5_milk_seen"] == [False]
     assert summary["single_view"]["helping_needs_state"] == 1
+
+
+def test_a_lookalike_still_live_after_the_birth_is_no_predecessor() -> None:
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from queries.exp2_parse import Parse
+
+    # o0 sits at x = 1.0 over frames 0-99 (another milk box next to it); o1 is born at
+    # frame 0 at x = 1.05: o0 is no earlier identity of o1.
+    frame = np.concatenate([np.arange(100), np.arange(100)])
+    entity = np.repeat([0, 1], 100)
+    x = np.repeat([1.0, 1.05], 100)
+    pos = np.column_stack([x, np.zeros_like(x), np.full_like(x, 0.75)])
+    white = {"colour": "white"}
+    parse = Parse(frame, entity, pos, np.zeros(len(x), dtype=np.int64), frame[:0], entity[:0], pos[:0],
+                  ("o0", "o1"), (), {"o0": white, "o1": white}, None, "test")
+    assert BoxQA._predecessor(SimpleNamespace(parse=parse), "o1") is None

@@ -89,3 +89,30 @@ def test_unseen_put_rests_where_the_object_was_last_held() -> None:
     out = unseen_puts(runs, res, places)
     assert [(r.relation, r.value) for r in out] == [("held", "agent0"), ("at", "basket1"),
                                                     ("held", "agent0"), ("at", "table1")]
+
+
+def test_held_object_unseen_beside_its_seen_holder_was_put_down() -> None:
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from kb.fusion import Place
+    from kb.fusion.states import StateRun
+    from queries.exp2_parse import unseen_holds
+
+    places = [Place("basket2", 9.35, 1.85, 9.65, 2.15, 0.03)]
+    # entity 0 "held" by agent 0 over frames 0-199, detected on 0-20 (last above the basket)
+    # and 150-199; agent 0 is detected throughout: put in the basket at 21, taken at 150.
+    frame = np.arange(200)
+    pos = np.tile([9.3, 2.2, 1.0], (200, 1))
+    obj = [(0, f, 0, 0, 0) for f in [*range(21), *range(150, 200)]]
+    ag = [(0, f, 1, 0, 0) for f in range(200)]
+    res = SimpleNamespace(frame=frame, entity=np.zeros(200, dtype=np.int64), position=pos,
+                          assigned=np.array(obj + ag, dtype=np.int64))
+    out = unseen_holds([StateRun(0, "held", "agent0", 0, 200)], res, places)
+    assert [(r.relation, r.value, r.start, r.end) for r in out] == [
+        ("held", "agent0", 0, 21), ("at", "basket2", 21, 150), ("held", "agent0", 150, 200)]
+    # the holder unseen too (carried through the corridor): the run stands
+    res_away = SimpleNamespace(frame=frame, entity=res.entity, position=pos, assigned=np.array(obj, dtype=np.int64))
+    assert unseen_holds([StateRun(0, "held", "agent0", 0, 200)], res_away, places) == [
+        StateRun(0, "held", "agent0", 0, 200)]
