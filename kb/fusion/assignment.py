@@ -62,7 +62,7 @@ def _as_prices(value: float | np.ndarray, n: int, name: str) -> np.ndarray:
     prices = np.asarray(value, dtype=np.float64)
     if prices.shape != (n,):
         prices = np.broadcast_to(prices, (n,)).copy()
-    if np.isnan(prices).any():
+    if np.count_nonzero(np.isnan(prices)):
         msg = f"resolve_identities: {name} contains NaN; expected finite prices or inf"
         raise IdentityResolutionError(msg)
     return prices
@@ -70,10 +70,12 @@ def _as_prices(value: float | np.ndarray, n: int, name: str) -> np.ndarray:
 
 def _padded(cost: np.ndarray, missed: np.ndarray, new: np.ndarray) -> np.ndarray:
     n, m = cost.shape
-    padded = np.full((n + m, m + n), np.inf)
+    w = n + m
+    padded = np.full((w, w), np.inf)
     padded[:n, :m] = cost
-    padded[np.arange(n), m + np.arange(n)] = missed
-    padded[n + np.arange(m), np.arange(m)] = new
+    flat = padded.reshape(-1)  # a view: diagonals as strided slices, no index arrays
+    flat[m : n * (w + 1) : w + 1] = missed  # (i, m + i)
+    flat[n * w : n * w + m * (w + 1) : w + 1] = new  # (n + j, j)
     padded[n:, m:] = 0.0
     return padded
 
@@ -131,7 +133,7 @@ def resolve_identities(
     if cost.ndim != 2:
         msg = f"{where}: cost matrix has shape {cost.shape}; expected (N, M)"
         raise IdentityResolutionError(msg)
-    if np.isnan(cost).any():
+    if np.count_nonzero(np.isnan(cost)):
         rows, cols = np.nonzero(np.isnan(cost))
         at = list(zip(rows.tolist(), cols.tolist(), strict=True))[:5]
         msg = f"{where}: cost matrix holds NaN at (entity, proposal) {at}; use inf to forbid a pair"
@@ -145,8 +147,10 @@ def resolve_identities(
     padded = _padded(cost, missed, new)
     finite = np.isfinite(padded)
     big = 1.0 + 2.0 * float(np.abs(padded[finite]).sum())
-    rows, cols = sp.optimize.linear_sum_assignment(np.where(finite, padded, big))
-    if not finite[rows, cols].all():
+    solve = padded.copy()
+    np.copyto(solve, big, where=~finite)
+    rows, cols = sp.optimize.linear_sum_assignment(solve)
+    if np.count_nonzero(finite[rows, cols]) < len(rows):
         bad = ~finite[rows, cols]
         ent = rows[bad & (rows < n)]
         prop = cols[bad & (cols < m)]
@@ -164,7 +168,9 @@ def _decomposed(cost: np.ndarray, missed: np.ndarray, new: np.ndarray) -> Assign
     the shortcut does not apply (then the padded matrix is solved).
     """
     finite = np.isfinite(cost)
-    if not (np.isfinite(missed).all() and np.isfinite(new).all()):
+    if np.count_nonzero(np.isfinite(missed)) < len(missed) or np.count_nonzero(np.isfinite(new)) < len(new):
+        return None
+    if np.count_nonzero(finite) > min(finite.shape):  # then some row or column has two
         return None
     if finite.sum(axis=0).max(initial=0) > 1 or finite.sum(axis=1).max(initial=0) > 1:
         return None
@@ -193,17 +199,19 @@ def _pairs(rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
 
 
 def _collect(rows: np.ndarray, cols: np.ndarray, padded: np.ndarray, n: int, m: int) -> Assignment:
-    real = (rows < n) & (cols < m)
-    pairs = _pairs(rows[real], cols[real])
-    matched_e = np.zeros(n, dtype=bool)
-    matched_e[pairs[:, 0]] = True
-    matched_p = np.zeros(m, dtype=bool)
-    matched_p[pairs[:, 1]] = True
+    """The assignment read off a feasible solution ``rows`` (= 0 .. n+m-1), ``cols`` of the padded matrix.
+
+    Entity row ``i`` takes a proposal (``cols[i] < m``) or its "missed" column; "new" row
+    ``n + j`` can take (finitely) only proposal ``j`` or the zero block, so proposal ``j`` is
+    unmatched exactly when ``cols[n + j] < m``.
+    """
+    ent_cols = cols[:n]
+    real = ent_cols < m
     return Assignment(
-        pairs=pairs,
+        pairs=_pairs(rows[:n][real], ent_cols[real]),
         cost=float(padded[rows, cols].sum()),
-        unmatched_entities=np.flatnonzero(~matched_e),
-        unmatched_proposals=np.flatnonzero(~matched_p),
+        unmatched_entities=np.flatnonzero(~real),
+        unmatched_proposals=np.flatnonzero(cols[n:] < m),
     )
 
 
@@ -248,13 +256,13 @@ def resolve_views(
     new_cost = np.asarray(new_cost, dtype=np.float64)
     if n == 0 or m == 0:
         return np.zeros((0, 2), dtype=np.int64), np.arange(m)
-    if not np.isfinite(missed_cost).all():
+    if np.count_nonzero(np.isfinite(missed_cost)) < missed_cost.size:
         return _per_view(cost, view, missed_cost, new_cost, frame, np.unique(view))
     reduced = cost - missed_cost[:, view]
     best = reduced.argmin(axis=0)
     take = reduced[best, np.arange(m)] < new_cost
     counts = np.bincount(view[take] * n + best[take], minlength=1)
-    if counts.max() <= 1:
+    if not np.count_nonzero(counts > 1):
         cols = np.flatnonzero(take)
         return _pairs(best[cols], cols), np.flatnonzero(~take)
     bad_views = np.unique(np.flatnonzero(counts > 1) // n)
@@ -299,7 +307,7 @@ def _components(
     so are small views, where finding components costs more than it saves.
     """
     n, m = cost.shape
-    if not np.isfinite(missed).all() or n + m <= SMALL_PROBLEM:
+    if np.count_nonzero(np.isfinite(missed)) < n or n + m <= SMALL_PROBLEM:
         return resolve_identities(cost, missed, new, view=view, frame=frame).pairs
     compete = np.isfinite(cost) & (cost - missed[:, None] < new[None, :])
     rows, cols = np.nonzero(compete)

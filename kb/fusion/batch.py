@@ -84,6 +84,18 @@ def stack_views(views: Sequence[ViewProposals], kind: int) -> ViewBatch:
     )
 
 
+def _quiet_divide(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``a / b`` without division warnings (x / 0 = ±inf, 0 / 0 = NaN, as IEEE gives).
+
+    Entering ``np.errstate`` costs more than the division of a frame's arrays, so it is
+    entered only when some divisor is 0 (the only case that warns, NaN aside).
+    """
+    if np.count_nonzero(b) == b.size:
+        return a / b
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return a / b
+
+
 class CameraRig:
     """Every view's pinhole camera as arrays (cameras need ``K``, ``R``, ``t``, size).
 
@@ -118,8 +130,7 @@ class CameraRig:
 
         Rows whose ray does not meet the plane in front of the camera are NaN.
         """
-        with np.errstate(divide="ignore", invalid="ignore"):
-            s = (z - c[:, 2]) / d[:, 2]
+        s = _quiet_divide(z - c[:, 2], d[:, 2])
         s[~(s > 0)] = np.nan
         return c + s[:, None] * d
 
@@ -149,8 +160,7 @@ class CameraRig:
         world = self.on_plane(c, d, default_z)
         if len(surfaces) == 0 or len(c) == 0:
             return world
-        with np.errstate(divide="ignore", invalid="ignore"):
-            s = (surfaces[:, 4:5] - c[None, :, 2]) / d[None, :, 2]  # (S, M)
+        s = _quiet_divide(surfaces[:, 4:5] - c[None, :, 2], d[None, :, 2])  # (S, M)
         x = c[None, :, 0] + s * d[None, :, 0]  # (S, M): c + s d, one coordinate at a time
         y = c[None, :, 1] + s * d[None, :, 1]
         inside = (
@@ -179,7 +189,6 @@ class CameraRig:
         """(V, N) bool: world points (N, 3) in front of each camera and inside its image."""
         uvw = self._P3 @ points.T + self._P4  # (V, 3, N)
         depth = uvw[:, 2]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            u = uvw[:, 0] / depth
-            v = uvw[:, 1] / depth
+        u = _quiet_divide(uvw[:, 0], depth)
+        v = _quiet_divide(uvw[:, 1], depth)
         return (depth > 0) & (u >= 0) & (v >= 0) & (u < self._width) & (v < self._height)

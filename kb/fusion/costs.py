@@ -262,7 +262,7 @@ def object_cost(x: CostInputs, cfg: FusionConfig) -> ObjectCost:
     held = x.holder > 0
     kappa_prev = np.concatenate([x.kappa_prev, x.kappa[len(x.kappa_prev) :]])
     expected = x.pos.copy()  # a held object moves with its holder (E_{L_o} and E_S)
-    if held.any():
+    if np.count_nonzero(held):
         expected[held] += (x.kappa - kappa_prev)[x.holder[held] - 1]
     c, d, down = _rays(x)
     world_free = x.rig.surfaces_hit(c, d, cfg.surfaces, cfg.object_z)

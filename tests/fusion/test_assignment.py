@@ -152,3 +152,62 @@ def test_resolve_views_large_sparse_matches_whole_view_solution(seed):
         resolve_identities(cost[:, view == v], missed[:, v], new[view == v]).cost for v in (0, 1)
     )
     assert _views_total(cost, view, missed, new, pairs, unmatched) == pytest.approx(expected)
+
+
+# --- the straightforward padded solve (the code before it was made faster) ---------------
+
+
+def _reference_resolve(cost, missed_cost, new_cost):
+    """resolve_identities as first written: dense padding, np.where, boolean bookkeeping."""
+    import scipy as sp
+
+    cost = np.asarray(cost, dtype=np.float64)
+    n, m = cost.shape
+    missed = np.broadcast_to(np.asarray(missed_cost, dtype=np.float64), (n,)).copy()
+    new = np.broadcast_to(np.asarray(new_cost, dtype=np.float64), (m,)).copy()
+    finite_c = np.isfinite(cost)
+    if (np.isfinite(missed).all() and np.isfinite(new).all() and finite_c.sum(axis=0).max(initial=0) <= 1
+            and finite_c.sum(axis=1).max(initial=0) <= 1):  # fmt: skip
+        rows, cols = np.nonzero(finite_c)
+        take = cost[rows, cols] < missed[rows] + new[cols]
+        rows, cols = rows[take], cols[take]
+        me, mp = np.zeros(n, bool), np.zeros(m, bool)
+        me[rows], mp[cols] = True, True
+        total = cost[rows, cols].sum() + missed[~me].sum() + new[~mp].sum()
+        return np.column_stack([rows, cols]).astype(np.int64), float(total), np.flatnonzero(~me), np.flatnonzero(~mp)
+    padded = np.full((n + m, m + n), np.inf)
+    padded[:n, :m] = cost
+    padded[np.arange(n), m + np.arange(n)] = missed
+    padded[n + np.arange(m), np.arange(m)] = new
+    padded[n:, m:] = 0.0
+    finite = np.isfinite(padded)
+    big = 1.0 + 2.0 * float(np.abs(padded[finite]).sum())
+    rows, cols = sp.optimize.linear_sum_assignment(np.where(finite, padded, big))
+    if not finite[rows, cols].all():
+        return None
+    real = (rows < n) & (cols < m)
+    pairs = np.column_stack([rows[real], cols[real]]).astype(np.int64)
+    me, mp = np.zeros(n, bool), np.zeros(m, bool)
+    me[pairs[:, 0]], mp[pairs[:, 1]] = True, True
+    return pairs, float(padded[rows, cols].sum()), np.flatnonzero(~me), np.flatnonzero(~mp)
+
+
+@pytest.mark.parametrize("seed", range(200))
+def test_identical_to_the_straightforward_padded_solve(seed):
+    """Same pairs (ties included: integer costs tie often), cost and unmatched lists."""
+    rng = np.random.default_rng(seed)
+    n, m = int(rng.integers(0, 7)), int(rng.integers(0, 7))
+    cost = rng.integers(0, 4, (n, m)).astype(np.float64) if seed % 2 else rng.normal(2, 1.5, (n, m))
+    cost[rng.random((n, m)) < rng.choice([0.0, 0.3, 0.8])] = np.inf
+    missed = rng.choice([0.0, 1.0, 2.0, np.inf], n, p=[0.3, 0.3, 0.3, 0.1]) if seed % 3 else 1.5
+    new = rng.choice([1.0, 2.0, 3.0], m) if seed % 5 else 2.0
+    want = _reference_resolve(cost, missed, new)
+    if want is None:
+        with pytest.raises(IdentityResolutionError):
+            resolve_identities(cost, missed, new)
+        return
+    got = resolve_identities(cost, missed, new)
+    assert got.pairs.dtype == np.int64 and np.array_equal(got.pairs, want[0])
+    assert got.cost == want[1]
+    assert np.array_equal(got.unmatched_entities, want[2])
+    assert np.array_equal(got.unmatched_proposals, want[3])
