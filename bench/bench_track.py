@@ -11,10 +11,11 @@ Sequences:
 - synthetic seeds ``0 .. --seeds - 1`` of each regime of ``bench/synth_mot.py`` (basic,
   clutter, moving): never used while choosing options (options were compared on seeds
   100-111 only);
-- TUD-Stadtmitte (``tests/data/mot15``, ground truth only, as shipped with py-motmetrics):
-  real trajectories, never looked at while developing, with detections from the
-  synthetic detector (basic and clutter, seeds 0-9), since its real detections are not
-  available here.
+- TUD-Stadtmitte (``tests/data/mot15``, ground truth and a tracker output, as shipped
+  with py-motmetrics): the tracker output's boxes as stand-in detections (real boxes,
+  identities and scores dropped; looked at once during development, see
+  ``docs/fusion.md``), and the real trajectories with detections from the synthetic
+  detector (basic and clutter, seeds 0-9), since its real detections are not available.
 
 Both trackers run in this process on the same detections; frames/s is the median over
 ``--repeats`` runs of the whole sequence (file reading not timed; a tenth of the repeats
@@ -47,6 +48,7 @@ from kb.tracking import TrackerConfig, track
 ROOT = Path(__file__).parent.parent
 TUD = ROOT / "tests" / "data" / "mot15" / "TUD-Campus"
 STADTMITTE = ROOT / "tests" / "data" / "mot15" / "TUD-Stadtmitte" / "gt.txt"
+STADTMITTE_BOXES = STADTMITTE.parent / "test.txt"
 TRACKERS = ("ours", "ours_no_interpolation", "sort")
 
 
@@ -141,7 +143,13 @@ def main() -> None:
         _per_seed(regime, runs)
         results[f"synthetic {regime}"] = {"summary": _summary(f"synthetic {regime}", runs),
                                           "per_seed": runs}  # fmt: skip
-    gt = read_mot(STADTMITTE)
+    gt, boxes = read_mot(STADTMITTE), read_mot(STADTMITTE_BOXES)
+    dets = MotBoxes(
+        boxes.frame, np.full(len(boxes.frame), -1), boxes.box, np.ones(len(boxes.frame))
+    )
+    name = "TUD-Stadtmitte tracker boxes"
+    results[name] = measure(dets, gt, args.repeats)
+    print(_line(name, results[name]), flush=True)
     for regime in ("basic", "clutter"):
         runs = [measure(detections_from_gt(gt, s, regime), gt, few) for s in range(10)]
         results[f"TUD-Stadtmitte gt + {regime} detector"] = {

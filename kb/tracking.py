@@ -60,7 +60,8 @@ class TrackerConfig:
         Longest gap (frames) filled by interpolation; 0 disables it.
     backfill : bool
         Report a confirmed track from its first frame (True) or, as the online trackers
-        SORT, ByteTrack and OC-SORT do, from its ``min_hits``-th match (False).
+        SORT, ByteTrack and OC-SORT do, from its ``min_hits``-th match (False; in the
+        first ``min_hits`` frames of the sequence from its first, as they do too).
     detection_boxes : bool
         Report the matched detection's box (True) or the Kalman posterior (False).
     fuse_score : bool
@@ -277,7 +278,8 @@ def _report(rows_f, rows_k, rows_b, rows_s, cfg: TrackerConfig) -> MotBoxes:
 
     Runs of consecutive matches shorter than ``min_run`` are dropped before gaps are
     filled; without ``backfill`` the first ``min_hits - 1`` matches of each track (before
-    it was confirmed) are then left out.
+    it was confirmed) are then left out, except in the sequence's first ``min_hits``
+    frames, where the online trackers report every track at once.
     """
     empty = MotBoxes(np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros((0, 4)), np.zeros(0))
     if not rows_f:
@@ -306,8 +308,8 @@ def _report(rows_f, rows_k, rows_b, rows_s, cfg: TrackerConfig) -> MotBoxes:
         frame, ident, box, filled = _interpolate(frame, ident, box, cfg.max_gap)
         score = np.concatenate([score, np.zeros(int(filled.sum()))])
         nth = np.concatenate([nth, np.full(int(filled.sum()), cfg.min_hits)])
-    if not cfg.backfill:
-        late = nth >= cfg.min_hits - 1
+    if not cfg.backfill:  # as SORT, ByteTrack, OC-SORT: tracks of the first frames at once
+        late = (nth >= cfg.min_hits - 1) | (frame < cfg.min_hits)
         frame, ident, box, score = frame[late], ident[late], box[late], score[late]
     log.debug("tracked %d boxes in %d tracks", len(frame), len(first))
     return MotBoxes(frame=frame.astype(np.int64), ident=ident, box=box, score=score)

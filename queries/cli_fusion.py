@@ -33,7 +33,7 @@ def track_command(detections: str, out: str, max_gap: int) -> None:
 
     \b
     $ beliefkb track tests/data/mot15/TUD-Campus/det.txt --out /tmp/tracks.txt
-    71 frames, 321 detections -> 10 tracks, 308 boxes
+    71 frames, 321 detections -> 10 tracks, 320 boxes
     """
     from kb.fusion.motfile import read_mot, write_mot
     from kb.tracking import TrackerConfig, track
@@ -177,9 +177,11 @@ def _print_table(tab: dict, seeds: list[int]) -> None:
 @click.option("--bin-by", type=click.Choice(["scene", "between"]), default="scene", show_default=True,
               help="scene: grasps of the object in the whole scene; between: grasps between t and t_q.")  # fmt: skip
 @click.option("--mot", is_flag=True, help="Also MOTA / IDF1 per view and global (needs TrackEval).")
+@click.option("--failures", is_flag=True,
+              help="Also count why joint answers fail (reads the truth: for training scenes).")  # fmt: skip
 @click.option("--json", "json_path", type=click.Path(dir_okay=False), help="Write the table here.")
 def bench_exp1_command(dataset: str | None, seed: int | None, scenes: int, frames: int, hide_progress: bool,
-                       n_queries: int, params: str | None, bin_by: str, mot: bool,
+                       n_queries: int, params: str | None, bin_by: str, mot: bool, failures: bool,
                        json_path: str | None) -> None:  # fmt: skip
     """Experiment 1 (Table I): cross-view localisation queries, joint parsing vs without humans.
 
@@ -194,6 +196,8 @@ def bench_exp1_command(dataset: str | None, seed: int | None, scenes: int, frame
     from kb.fusion.config import FusionConfig
     from kb.fusion.fit import load_params
     from perception.sim.dataset import iter_scenes
+    from collections import Counter
+
     from queries.exp1 import run_set, table
 
     spec, where = _scenes(dataset, seed, scenes, frames)
@@ -201,7 +205,7 @@ def bench_exp1_command(dataset: str | None, seed: int | None, scenes: int, frame
     log.info("exp1 on %s, %d queries, params %s", where, n_queries, params or "built-in")
     seeds: list[int] = []
     with _Progress(spec.scenes, "exp1", hide_progress) as bar:
-        parts = run_set(iter_scenes(spec), spec.scenes, n_queries, config, mot=mot,
+        parts = run_set(iter_scenes(spec), spec.scenes, n_queries, config, mot=mot, failures=failures,
                         on_scene=lambda s, _p: (seeds.append(s.seed), bar.update()))  # fmt: skip
     tab = table(parts, bin_by)
     per_scene = {str(s): table([p], bin_by) for s, p in zip(seeds, parts, strict=True)}
@@ -209,11 +213,17 @@ def bench_exp1_command(dataset: str | None, seed: int | None, scenes: int, frame
         for key in ("mot_joint", "mot_without_humans"):
             if key in p:
                 per_scene[str(s)][key] = p[key]
+    reasons = sum((p["failures"] for p in parts if "failures" in p), Counter())
     if json_path:
         _write_json(json_path, {"joint": tab["joint"], "without_humans": tab["without_humans"],
                                 "queries": tab["queries"], "counts": tab["counts"], "bin_by": bin_by,
-                                "scenes": seeds, "per_scene": per_scene, "params": params})  # fmt: skip
+                                "scenes": seeds, "per_scene": per_scene, "params": params,
+                                **({"failures": [[*k, n] for k, n in reasons.most_common()]} if failures else {})})  # fmt: skip
     _print_table(tab, seeds)
+    if failures:
+        click.echo("joint failures: count, bin, step 1, step 2, object at t_q, detection at t_q")
+        for k, n in reasons.most_common():
+            click.echo(f"{n:>6}  {k[0]}  {k[1]:<10}{k[2]:<10}{k[3]:<6}{k[4]}")
     for s, p in zip(seeds, parts, strict=True):
         if "mot_joint" in p:
             cells = ", ".join(f"{m} {p['mot_' + m]['global']['MOTA']:.3f} / {p['mot_' + m]['global']['IDF1']:.3f}"

@@ -33,9 +33,7 @@ def test_perfect_detections_give_one_track_per_walker():
     dets = MotBoxes(gt.frame, np.full(len(gt.frame), -1), gt.box, gt.score)
     out = track(dets)
     assert sorted(set(out.ident.tolist())) == [1, 2, 3]
-    assert out.frame.min() == 2  # reported from the min_hits-th match, as online trackers do
-    assert len(track(dets, TrackerConfig(backfill=True)).frame) == len(gt.frame)
-    for f in range(2, gt.n_frames):
+    for f in range(gt.n_frames):
         g, o = gt.box[gt.frame == f], out.box[out.frame == f]
         assert len(o) == 3
         assert iou_matrix(g, o).max(axis=1).min() > 0.9
@@ -47,14 +45,26 @@ def test_perfect_detections_give_one_track_per_walker():
         assert np.all(np.diag(iou_matrix(out.box[sel], walker_boxes[out.frame[sel]])) > 0.9)
 
 
+def test_late_track_reported_from_its_min_hits_th_match():
+    """Online trackers' rule: from the 3rd match, except in the first 3 frames."""
+    gt = walkers()
+    late = (gt.ident != 3) | (gt.frame >= 10)  # walker 3 appears at frame 10
+    dets = MotBoxes(gt.frame[late], np.full(int(late.sum()), -1), gt.box[late], gt.score[late])
+    out = track(dets)
+    starts = sorted(int(out.frame[out.ident == k].min()) for k in set(out.ident.tolist()))
+    assert starts == [0, 0, 12]
+    full = track(dets, TrackerConfig(backfill=True))
+    assert sorted(int(full.frame[full.ident == k].min()) for k in (1, 2, 3)) == [0, 0, 10]
+
+
 def test_gap_is_interpolated_and_can_be_disabled():
     gt = walkers()
     drop = (gt.ident == 2) & (gt.frame >= 10) & (gt.frame < 14)
     dets = MotBoxes(gt.frame[~drop], gt.ident[~drop], gt.box[~drop], gt.score[~drop])
     filled = track(dets)
-    assert len(filled.frame) == len(gt.frame) - 3 * 2  # first 2 frames of each: unconfirmed
+    assert len(filled.frame) == len(gt.frame)
     gaps = track(dets, TrackerConfig(max_gap=0))
-    assert len(gaps.frame) == len(gt.frame) - 3 * 2 - 4
+    assert len(gaps.frame) == len(gt.frame) - 4
 
 
 def test_short_run_after_a_gap_is_replaced_by_interpolation():
@@ -67,14 +77,14 @@ def test_short_run_after_a_gap_is_replaced_by_interpolation():
     walker2 = gt.box[(gt.ident == 2) & (gt.frame == 30)]
     for cfg, interpolated in ((TrackerConfig(), True), (TrackerConfig(min_run=1), False)):
         out = track(dets, cfg)
-        assert len(out.frame) == len(gt.frame) - 3 * 2
+        assert len(out.frame) == len(gt.frame)
         at30 = out.frame == 30
         ident = out.ident[at30][np.argmax(iou_matrix(walker2, out.box[at30])[0])]
         rows = (out.ident == ident) & np.isin(out.frame, [14, 15])
         assert rows.sum() == 2
         assert np.all((out.score[rows] == 0) == interpolated)
     no_gap = track(dets, TrackerConfig(max_gap=0))
-    assert len(no_gap.frame) == len(gt.frame) - 3 * 2 - 10
+    assert len(no_gap.frame) == len(gt.frame) - 10
 
 
 def test_match_is_the_padded_optimum():
@@ -164,7 +174,7 @@ def test_cli_track(script_runner, tmp_path):
     out = tmp_path / "tracks.txt"
     result = script_runner.run(["beliefkb", "track", str(DATA / "det.txt"), "--out", str(out)])
     assert result.returncode == 0, result.stderr
-    assert result.stdout == "71 frames, 321 detections -> 10 tracks, 308 boxes\n"
+    assert result.stdout == "71 frames, 321 detections -> 10 tracks, 320 boxes\n"
     assert read_mot(out).frame.max() == 70
 
 
@@ -205,4 +215,4 @@ def test_tracker_on_dev_sequence_regression(bench_modules):
     mot_eval, _ = bench_modules
     dets, gt = read_mot(DATA / "det.txt"), read_mot(DATA / "gt.txt")
     m = mot_eval.evaluate(rows(gt), rows(track(dets)))
-    assert (round(m["MOTA"], 3), round(m["IDF1"], 3), m["IDSW"]) == (0.66, 0.708, 3)
+    assert (round(m["MOTA"], 3), round(m["IDF1"], 3), m["IDSW"]) == (0.688, 0.713, 3)
