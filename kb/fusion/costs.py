@@ -188,6 +188,14 @@ class _Shared:
             total = e if total is None else total + e
         return total
 
+    def columns(self, cols: np.ndarray) -> _Shared:
+        """The same terms for the proposals ``cols`` only."""
+        return _Shared(
+            appearance=None if self.appearance is None else self.appearance[:, cols],
+            attr=self.attr, attr_tilde=self.attr_tilde[cols],
+            log_prob=tuple(p[cols] for p in self.log_prob), detection=self.detection[cols],
+        )  # fmt: skip
+
     def appearance_at(self, r: np.ndarray, c: np.ndarray) -> np.ndarray | None:
         return None if self.appearance is None else self.appearance[r, c]
 
@@ -225,6 +233,11 @@ def _option_cost(cfg: FusionConfig, dist: np.ndarray, trans: np.ndarray, forbid:
     cost = np.full((n, m), np.inf)
     cost[r, c] = _total(cfg.weights, terms, (len(r),))
     return cost
+
+
+def _dense(x: CostInputs, m: int) -> bool:
+    """Whether to sum every pair's terms (few pairs) rather than only the gated ones."""
+    return len(x.pos) * m <= SPARSE_PAIRS
 
 
 def _holder_next(x: CostInputs, cfg: FusionConfig, world_held: np.ndarray):  # type: ignore[no-untyped-def]
@@ -271,22 +284,26 @@ def object_cost(x: CostInputs, cfg: FusionConfig) -> ObjectCost:
     z = np.where(np.isfinite(world_free[:, 2]), world_free[:, 2], cfg.object_z)
     tolerance = _tolerance(x, c, down, world_free, z, cfg.gate, cfg.gate_box)
     shared = _shared_terms(x)
-    dense = (
-        (shared.appearance, shared.attribute(), shared.classification())
-        if len(x.pos) * m <= SPARSE_PAIRS
-        else None
-    )
+    dense = (shared.appearance, shared.attribute(), shared.classification()) if _dense(x, m) else None
     d_free = _finite(sp.spatial.distance.cdist(expected, world_free))
-    d_held = _finite(sp.spatial.distance.cdist(expected, world_held))
     forbid_free = d_free > (tolerance[None, :] + np.where(held, cfg.reach, 0.0)[:, None])
-    forbid_held = (d_held > tolerance[None, :] + cfg.reach) | ~near[None, :]
     trans_free, trans_held = _transition(cfg, x.holder, bool(len(x.kappa)))
-    cost_free = _option_cost(cfg, d_free, trans_free, forbid_free, shared, dense)
-    cost_held = _option_cost(cfg, d_held, trans_held, forbid_held, shared, dense)
-    take_held = cost_held < cost_free
+    cost = _option_cost(cfg, d_free, trans_free, forbid_free, shared, dense)
+    state = np.zeros(cost.shape, dtype=np.int64)
+    # the held option is forbidden wherever no agent is within reach: only those columns
+    near_cols = np.flatnonzero(near)
+    if len(near_cols):
+        d_held = _finite(sp.spatial.distance.cdist(expected, world_held[near_cols]))
+        forbid_held = d_held > tolerance[near_cols][None, :] + cfg.reach
+        sub = None if dense is None else tuple(None if t is None else t[:, near_cols] for t in dense)
+        cost_held = _option_cost(cfg, d_held, trans_held, forbid_held, shared.columns(near_cols), sub)
+        cost_free = cost[:, near_cols]
+        take_held = cost_held < cost_free
+        cost[:, near_cols] = np.where(take_held, cost_held, cost_free)
+        state[:, near_cols] = np.where(take_held, holder_next[near_cols][None, :], 0)
     return ObjectCost(
-        cost=np.where(take_held, cost_held, cost_free),
-        state=np.where(take_held, holder_next[None, :], 0),
+        cost=cost,
+        state=state,
         world_free=world_free, world_held=world_held,
         new=cfg.new_entity_cost + cfg.weights.detection * shared.detection,
         tolerance=tolerance,
