@@ -192,3 +192,15 @@ class CameraRig:
         u = _quiet_divide(uvw[:, 0], depth)
         v = _quiet_divide(uvw[:, 1], depth)
         return (depth > 0) & (u >= 0) & (v >= 0) & (u < self._width) & (v < self._height)
+
+    def project(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(V, 2, N) pixels of world points (N, 3) in every view, and :meth:`visible` (V, N).
+
+        One projection for both (the same products and divisions as each alone).
+        """
+        uvw = self._P3 @ points.T + self._P4  # (V, 3, N)
+        depth = uvw[:, 2:3]
+        uv = _quiet_divide(uvw[:, :2], depth)
+        u, v = uv[:, 0], uv[:, 1]
+        vis = (depth[:, 0] > 0) & (u >= 0) & (v >= 0) & (u < self._width) & (v < self._height)
+        return uv, vis

@@ -137,7 +137,8 @@ class ObjectCost:
 
     ``cost`` (N, M) is the smaller of the two state options, ``state`` (N, M) the chosen
     ``s_{t+1}`` (0 = free, ``j`` = held by agent ``j - 1``); ``world_free`` / ``world_held``
-    (M, 3) are each proposal's position on its support surface / at hand height.
+    (M, 3) are each proposal's position on its support surface / at hand height;
+    ``appearance`` (N, M) is E_A of every pair (None without features), as computed for the cost.
     """
 
     cost: np.ndarray
@@ -146,6 +147,7 @@ class ObjectCost:
     world_held: np.ndarray
     new: np.ndarray
     tolerance: np.ndarray
+    appearance: np.ndarray | None = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -306,5 +308,5 @@ def object_cost(x: CostInputs, cfg: FusionConfig) -> ObjectCost:
         state=state,
         world_free=world_free, world_held=world_held,
         new=cfg.new_entity_cost + cfg.weights.detection * shared.detection,
-        tolerance=tolerance,
+        tolerance=tolerance, appearance=shared.appearance,
     )  # fmt: skip

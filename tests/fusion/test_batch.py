@@ -129,3 +129,28 @@ def test_backproject_surfaces_finds_the_first_surface_hit():
     assert np.allclose(world[0], on_shelf)
     assert np.allclose(world[1], on_table)
     assert np.allclose(world[2], off)  # no surface: the default plane
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_project_gives_the_pixels_and_visibility_of_separate_computations(seed):
+    rng = np.random.default_rng(seed)
+    rig = CameraRig(CAMS)
+    pts = np.column_stack([rng.uniform(-3, 5, 60), rng.uniform(-4, 4, 60), rng.uniform(0, 2, 60)])
+    pts[0] = 2 * rig.centre[0] - np.array([1.0, 0.5, 0.5])  # behind camera 0
+    uv, vis = rig.project(pts)
+    assert np.array_equal(vis, rig.visible(pts))
+    uvw = rig.P[:, :, :3] @ pts.T + rig.P[:, :, 3:]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        assert np.array_equal(uv, uvw[:, :2] / uvw[:, 2:3], equal_nan=True)
+    assert not vis[0, 0] and vis.any()
+
+
+def test_backprojection_of_a_ray_parallel_to_the_plane_is_nan_without_warnings():
+    import warnings
+
+    rig = CameraRig(CAMS[:1])
+    c = rig.centre[:1]
+    d = np.array([[1.0, 0.0, 0.0]])  # horizontal ray: never meets z = 0.75
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert np.isnan(rig.on_plane(c, d, 0.75)).all()
