@@ -243,7 +243,7 @@ def track(detections: MotBoxes, config: TrackerConfig | None = None) -> MotBoxes
     detections : MotBoxes
         Detections of one view (0-based frames; identities ignored).
     config : TrackerConfig, optional
-        Parameters (default: ByteTrack's defaults).
+        Parameters (default: the published defaults of the module docstring).
 
     Returns
     -------
