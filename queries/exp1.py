@@ -347,10 +347,12 @@ def score(scene, q: Queries, views: np.ndarray, boxes: np.ndarray) -> np.ndarray
 
 
 def run_scene(scene, n: int, config: FusionConfig, seed: int,  # type: ignore[no-untyped-def]
-              joint_only: bool = False, mot: bool = False) -> dict:  # fmt: skip
+              joint_only: bool = False, mot: bool = False, failures: bool = False) -> dict:  # fmt: skip
     """Sample ``n`` queries of one scene and score joint parsing and the ablation without humans.
 
-    With ``mot``, also ``"mot_<model>"``: :func:`mot_metrics` of each model's parse graph.
+    With ``mot``, also ``"mot_<model>"``: :func:`mot_metrics` of each model's parse graph; with
+    ``failures``, ``"failures"``: why the joint model's wrong answers failed
+    (:func:`queries.exp1_failures.failure_reasons`, reads the truth: training scenes).
     """
     q = sample_queries(scene, n, np.random.default_rng(seed))
     out = {"between": q.interactions, "scene": q.scene_interactions}
@@ -360,6 +362,10 @@ def run_scene(scene, n: int, config: FusionConfig, seed: int,  # type: ignore[no
         out[name] = score(scene, q, *answer_queries(scene, res, q))
         if mot:
             out[f"mot_{name}"] = mot_metrics(scene, res)
+        if failures and humans:
+            from queries.exp1_failures import failure_reasons
+
+            out["failures"] = failure_reasons(scene, res, q, out[name])
     return out
 
 
@@ -406,12 +412,14 @@ def dataset_spec(path: str):  # type: ignore[no-untyped-def]
 
 
 def run_set(scenes, n_scenes: int, n_queries: int, config: FusionConfig,  # type: ignore[no-untyped-def]
-            on_scene=None, joint_only: bool = False, mot: bool = False) -> list[dict]:  # fmt: skip
+            on_scene=None, joint_only: bool = False, mot: bool = False,
+            failures: bool = False) -> list[dict]:  # fmt: skip
     """Score ``n_queries`` queries spread evenly over ``n_scenes`` scenes (an iterable); one part each."""
     parts = []
     for i, scene in enumerate(scenes):
         n = n_queries // n_scenes + (1 if i < n_queries % n_scenes else 0)
-        parts.append(run_scene(scene, n, config, seed=scene.seed, joint_only=joint_only, mot=mot))
+        parts.append(run_scene(scene, n, config, seed=scene.seed, joint_only=joint_only, mot=mot,
+                               failures=failures))  # fmt: skip
         if on_scene is not None:
             on_scene(scene, parts[-1])
     return parts

@@ -106,3 +106,29 @@ def test_mot_metrics_perfect_tracks_and_keys(scene) -> None:  # type: ignore[no-
     assert set(out) == {"0", "1", "2", "3", "global"}
     assert 0.5 < out["global"]["IDF1"] <= 1.0
     assert out["global"]["MOTA"] <= 1.0
+
+
+def test_failures_count_every_wrong_joint_answer(scene) -> None:  # type: ignore[no-untyped-def]
+    part = exp1.run_scene(scene, 150, FusionConfig(), seed=0, joint_only=True, failures=True)
+    reasons = part["failures"]
+    assert sum(reasons.values()) == int((~part["joint"]).sum())
+    steps1, steps2 = {"none", "det_ok", "det_wrong", "proj"}, {"-", "det_ok", "det_wrong", "held", "proj", "dead"}
+    for b, s1, s2, truly, det in reasons:
+        assert 0 <= b <= 3 and s1 in steps1 and s2 in steps2 and truly in {"held", "free"}
+        assert det in {"detected", "detected elsewhere", "not detected"}
+
+
+def test_wrist_box_is_centred_on_the_holders_wrist(scene) -> None:  # type: ignore[no-untyped-def]
+    res = exp1.fuse_scene(scene, FusionConfig())
+    ix = exp1._Index(scene, res)
+    if len(ix.a_frame) == 0:
+        pytest.skip("no person detected in this scene")
+    j = len(ix.a_frame) // 2
+    agent, t = int(ix.a_ent[j]), int(ix.a_frame[j])
+    view, box = exp1._wrist_box(ix, agent, t, np.array([0.0, 0.0, 7.0, 10.0]))
+    assert box[2] / box[3] == pytest.approx(0.7)  # the aspect of the entity's own detection
+    here = np.flatnonzero((ix.a_frame == t) & (ix.a_ent == agent) & (ix.a_view == view))
+    wrist = scene.poses[view].keypoints[ix.a_row[here[0]], exp1.CARRY_WRIST, :2]
+    centre = box[:2] + box[2:] / 2
+    assert np.linalg.norm(centre - wrist) < 0.1 * scene.poses[view].box[ix.a_row[here[0]], 3]
+    assert exp1._wrist_box(ix, 999, t, np.array([0.0, 0.0, 7.0, 10.0])) is None  # no such agent
