@@ -4,8 +4,9 @@ Usage (from the source tree)::
 
     python bench/fit_material.py            # writes perception/detect/material_fit.json
 
-Tuning scenes: random scripts with seeds 900 and 901 (900 frames, 4 views, every 20th frame).
-The evaluation scenes of docs/performance.md are the dataset scenes of seed 0 (script seeds 0-7).
+Tuning scenes: random scripts with seeds 900, 901 and 904-909 (900 frames, 4 views, every 20th
+frame; 902 and 903 are the validation scenes). The evaluation scenes of docs/performance.md are
+the dataset scenes of seed 0 (script seeds 0-7) and the fresh scenes 600-607.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-TUNING_SEEDS = (900, 901)
+TUNING_SEEDS = (900, 901, 904, 905, 906, 907, 908, 909)
 
 
 def main() -> None:

@@ -34,6 +34,16 @@ class BackgroundParams:
     close_px: int = 7
 
 
+def _median_u8(lab: np.ndarray) -> float:
+    """Median of channel 0 of an (h, w, 3) uint8 image, as ``np.median`` gives it, from a histogram."""
+    hist = cv2.calcHist([lab], [0], None, [256], [0, 256]).ravel()
+    cum = np.cumsum(hist)
+    n = int(cum[-1])
+    lo = int(np.searchsorted(cum, (n - 1) // 2 + 1))  # value of the sorted element (n - 1) // 2
+    hi = int(np.searchsorted(cum, n // 2 + 1))  # and of element n // 2
+    return (lo + hi) / 2.0
+
+
 class BackgroundModel:
     """Reference Lab image at ``params.scale`` and the foreground test against it.
 
@@ -49,7 +59,7 @@ class BackgroundModel:
         self.full_shape = reference_bgr.shape[:2]
         small = self._shrink(reference_bgr)
         self.lab = cv2.cvtColor(small, cv2.COLOR_BGR2Lab)
-        self._lightness = float(np.median(self.lab[:, :, 0])) or 1.0
+        self._lightness = _median_u8(self.lab) or 1.0
         p = self.params
         self._weights = np.array([[p.lightness_weight, 1.0, 1.0]], np.float32)
         self._open = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (p.open_px, p.open_px))
@@ -78,7 +88,7 @@ class BackgroundModel:
             raise PerceptionInputError(f"background model: frame {image.shape[1]}x{image.shape[0]}; expected "
                                        f"{self.full_shape[1]}x{self.full_shape[0]} like the background")
         lab = cv2.cvtColor(self._shrink(image), cv2.COLOR_BGR2Lab)
-        gain = self._lightness / (float(np.median(lab[:, :, 0])) or 1.0)
+        gain = self._lightness / (_median_u8(lab) or 1.0)
         if abs(gain - 1.0) > 0.02:
             lab = lab.copy()
             lab[:, :, 0] = cv2.convertScaleAbs(lab[:, :, 0], alpha=gain)

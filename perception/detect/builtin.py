@@ -33,7 +33,7 @@ from perception.detect.colour import (
     hsv_histogram,
     weak_mask,
 )
-from perception.detect.material import MaterialModel, material_features
+from perception.detect.material import MATERIALS, MaterialModel, material_features
 from perception.detect.people import silhouette_keypoints, split_people
 from perception.onnx.nms import nms
 from perception.records import Detection, Pose
@@ -62,11 +62,15 @@ class BuiltinParams:
     seed_area: int = 8
     seed_fill: float = 0.3
     grow_max: float = 2.5
-    min_contrast: float = 12.0
+    min_contrast: float = 9.0
     cup_nms_iou: float = 0.3
     person_area: float = 1200.0
     person_height: float = 50.0
     hist_bins: tuple[int, int, int] = (8, 3, 3)
+    skin_hsv: tuple[tuple[int, int, int], tuple[int, int, int]] = ((3, 40, 50), (25, 175, 255))
+    bridge_px: int = 13
+    hand_share: float = 0.05
+    hand_score: float = 0.7
 
 
 @dataclass(frozen=True, slots=True)
@@ -87,6 +91,7 @@ class _Candidate:
     name: str
     hsv_roi: np.ndarray
     blob: np.ndarray
+    in_hand: bool = False  # found across a holding hand: its shape statistics (material) are unreliable
 
     @property
     def material_features(self) -> np.ndarray:
@@ -121,29 +126,95 @@ class BuiltinDetector:
         self.params = params or BuiltinParams()
         self.background = background
         self.material = material or MaterialModel.default()
+        k = self.params.bridge_px
+        self._bridge_kernel = cv2.getStructuringElement(cv2.MORPH_RECT, (k, k))
 
     def detect(self, image: np.ndarray, view: int = 0, frame: int = 0) -> FrameResult:
         """Cups and people in one (H, W, 3) uint8 BGR frame."""
-        hsv = cv2.cvtColor(image, cv2.COLOR_BGR2HSV)
-        fg = self.background.foreground(image) if self.background is not None else None
-        people = self._people(fg, hsv, view, frame) if fg is not None else []
-        cups = [c for c in self._cups(image, hsv) if self._plausible_cup(c, people, fg)]
+        cups, people = self._frame(image, view, frame)
         detections = [self._cup_detection(c, view, frame) for c in cups]
         detections += [d for d, _ in people]
         return FrameResult(tuple(detections), tuple(p for _, p in people))
 
-    def _cups(self, image: np.ndarray, hsv: np.ndarray) -> list[_Candidate]:
+    def candidates(self, image: np.ndarray) -> list[_Candidate]:
+        """The accepted cups of one frame before their records are built (material fitting)."""
+        return self._frame(image, 0, 0)[0]
+
+    def _frame(self, image: np.ndarray, view: int, frame: int) -> tuple[list[_Candidate], list[tuple[Detection, Pose]]]:
+        hsv = cv2.cvtColor(image, cv2.COLOR_BGR2HSV)
+        fg = self.background.foreground(image) if self.background is not None else None
+        people = self._people(fg, hsv, view, frame) if fg is not None else []
+        hands = self._hands(hsv, fg, people) if people else None
+        cups = [c for c in self._cups(image, hsv, hands) if self._plausible_cup(c, people, fg)]
+        return cups, people
+
+    def _hands(self, hsv: np.ndarray, fg: np.ndarray | None,
+               people: list[tuple[Detection, Pose]]) -> np.ndarray | None:
+        """(H, W) uint8 mask of skin-coloured foreground pixels in people's boxes below the head, or None.
+
+        A hand holding a cup covers its middle and splits its colour mask in two; the
+        cup masks are bridged across these pixels (:meth:`_bridged`).
+        """
+        if fg is None:
+            return None
+        lo, hi = self.params.skin_hsv
+        s = self.background.params.scale  # type: ignore[union-attr]
+        out = np.zeros(hsv.shape[:2], np.uint8)
+        found = False
+        for det, _ in people:
+            x, y, w, h = det.box
+            x0, y0 = max(0, int(x)), max(0, int(y + self.params.head_zone * h))
+            x1, y1 = min(hsv.shape[1], int(x + w) + 1), min(hsv.shape[0], int(y + h) + 1)
+            if x1 <= x0 or y1 <= y0:
+                continue
+            skin = cv2.inRange(hsv[y0:y1, x0:x1], lo, hi)
+            small = fg[int(y0 * s):int(y1 * s) + 1, int(x0 * s):int(x1 * s) + 1]
+            skin &= cv2.resize(small, (x1 - x0, y1 - y0), interpolation=cv2.INTER_NEAREST)
+            out[y0:y1, x0:x1] |= skin
+            found = found or bool(cv2.countNonZero(skin))
+        return out if found else None
+
+    def _bridged(self, mask: np.ndarray, hands: np.ndarray, roi: tuple[int, int, int, int]) -> list[np.ndarray]:
+        """Outer contours (frame coordinates) of ``mask`` bridged across hand pixels, near the hands.
+
+        The mask is closed inside the box ``roi`` ``(x, y, w, h)`` around the hand pixels and
+        the closing kept only on hand pixels; components that gained at least
+        ``hand_share`` of their box that way are returned (the others are found unbridged).
+        """
+        k = self.params.bridge_px
+        x0, y0 = max(0, roi[0] - k), max(0, roi[1] - k)
+        x1, y1 = min(mask.shape[1], roi[0] + roi[2] + k), min(mask.shape[0], roi[1] + roi[3] + k)
+        part, hand = mask[y0:y1, x0:x1], hands[y0:y1, x0:x1]
+        added = cv2.morphologyEx(part, cv2.MORPH_CLOSE, self._bridge_kernel) & hand
+        if not cv2.countNonZero(added):
+            return []
+        contours, _ = cv2.findContours(part | added, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
+        out = []
+        for contour in contours:
+            x, y, w, h = cv2.boundingRect(contour)
+            if cv2.countNonZero(added[y:y + h, x:x + w]) >= self.params.hand_share * w * h:
+                out.append(contour + np.array([x0, y0], np.int32))
+        return out
+
+    def _cups(self, image: np.ndarray, hsv: np.ndarray, hands: np.ndarray | None = None) -> list[_Candidate]:
+        """Cup candidates of every colour mask, and near ``hands`` of the masks bridged across them."""
         p = self.params
         found: list[_Candidate] = []
+        hand_box = cv2.boundingRect(hands) if hands is not None else (0, 0, 0, 0)
         for name, mask in colour_masks(hsv, p.colour).items():
             if p.open_specks:
                 mask = cv2.morphologyEx(mask, cv2.MORPH_OPEN, _SPECK)  # sensor-noise specks, 1 px outlines
             contours, _ = cv2.findContours(mask, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
-            for contour in contours:
+            jobs = [(c, None) for c in contours]
+            if hands is not None:
+                jobs += [(c, hands) for c in self._bridged(mask, hands, hand_box)]
+            for contour, hand in jobs:
+                if len(contour) < 3:
+                    continue  # a point or a thin line (fails the fill test of _describe_cup anyway)
                 x, y, w, h = cv2.boundingRect(contour)
                 if not (p.cup_area[0] <= w * h and p.cup_aspect[0] <= h / w <= p.cup_aspect[1]):
                     continue
-                candidate = self._describe_cup(image, hsv, mask, contour, (x, y, w, h), name)
+                candidate = self._describe_cup(image, hsv, mask, contour, (x, y, w, h), name, hand)
                 if candidate is not None:
                     found.append(candidate)
         if not found:
@@ -153,11 +224,12 @@ class BuiltinDetector:
         return _drop_contained([found[i] for i in keep], p.contain)
 
     def _describe_cup(self, image: np.ndarray, hsv: np.ndarray, mask: np.ndarray, contour: np.ndarray,
-                      box: tuple[int, int, int, int], name: str) -> _Candidate | None:
+                      box: tuple[int, int, int, int], name: str, hands: np.ndarray | None = None) -> _Candidate | None:
         """Area and contrast tests, score, attributes and feature of one colour component.
 
         The component is the filled outer contour (holes such as a highlight are
         kept inside the cup); the ring is the rest of a box padded by half its size.
+        Hand pixels inside it (``hands``) count for its extent but not for its colour.
         """
         x, y, w, h = box
         pad = max(2, (max(w, h) + 1) // 2)
@@ -166,8 +238,9 @@ class BuiltinDetector:
         blob = np.zeros((y1 - y0, x1 - x0), np.uint8)
         cv2.drawContours(blob, [contour], -1, 255, -1, offset=(-x0, -y0))
         seed_area = cv2.countNonZero(blob & mask[y0:y1, x0:x1])
-        if seed_area < self.params.seed_area or seed_area < self.params.seed_fill * w * h:
-            return None  # specks and thin lines (edges, outlines) are no cups
+        filled = seed_area if hands is None else cv2.countNonZero(blob & (mask[y0:y1, x0:x1] | hands[y0:y1, x0:x1]))
+        if seed_area < self.params.seed_area or filled < self.params.seed_fill * w * h:
+            return None  # specks and thin lines (edges, outlines) are no cups (a holding hand fills a cup)
         hsv_roi = hsv[y0:y1, x0:x1]
         blob = self._grow(blob, hsv_roi, name, seed_area)
         bx, by, w, h = cv2.boundingRect(blob)
@@ -176,6 +249,8 @@ class BuiltinDetector:
         if not (p.cup_area[0] <= area <= p.cup_area[1] and p.cup_aspect[0] <= h / w <= p.cup_aspect[1]):
             return None
         box = (x0 + bx, y0 + by, w, h)
+        if hands is not None:
+            blob = cv2.bitwise_and(blob, cv2.bitwise_not(hands[y0:y1, x0:x1]))  # the cup's own pixels
         lab = cv2.cvtColor(image[y0:y1, x0:x1], cv2.COLOR_BGR2Lab)
         ring_mask = cv2.bitwise_not(blob)
         if not cv2.countNonZero(ring_mask):
@@ -189,11 +264,14 @@ class BuiltinDetector:
         if self.params.colour_agree and max(colour, key=colour.get) != name:
             return None  # the pixels as a whole are closer to another colour (shadows, dark clothes)
         score = float(np.clip(0.25 + 0.45 * colour[name] + 0.3 * min(1.0, contrast / 40.0), 0.0, 1.0))
-        return _Candidate(box, score, colour, name, hsv_roi, blob)
+        if hands is not None:
+            score *= self.params.hand_score  # a cup seen only across a hand is less certain
+        return _Candidate(box, score, colour, name, hsv_roi, blob, hands is not None)
 
     def _cup_detection(self, c: _Candidate, view: int, frame: int) -> Detection:
         """The record of an accepted candidate: material probabilities and feature computed here."""
-        material = self.material.from_features(c.material_features, c.name)
+        material = (self.material.from_features(c.material_features, c.name) if not c.in_hand
+                    else {m: 1.0 / len(MATERIALS) for m in MATERIALS})
         feature = hsv_histogram(c.hsv_roi, c.blob, self.params.hist_bins)
         return Detection(view, frame, tuple(map(float, c.box)), c.score, "cup",
                          {"colour": c.colour, "material": material}, feature)

@@ -99,6 +99,8 @@ def _prototypes() -> np.ndarray:
 
 _LAB_PROTOTYPES = _prototypes()
 _LAB_WEIGHTS = np.array([0.5, 1.0, 1.0], np.float32)  # lightness counts half: shading varies it most
+_PROTO_W = (_LAB_PROTOTYPES * _LAB_WEIGHTS).reshape(-1, 3)  # (C * 2, 3), colour-major
+_PROTO_SQ = (_PROTO_W * _PROTO_W).sum(axis=1)[None, :]
 
 
 def colour_probabilities(lab_pixels: np.ndarray, sigma: float) -> dict[str, float]:
@@ -110,11 +112,13 @@ def colour_probabilities(lab_pixels: np.ndarray, sigma: float) -> dict[str, floa
     """
     if len(lab_pixels) == 0:
         return {c: 1.0 / len(COLOURS) for c in COLOURS}
-    diff = (lab_pixels.astype(np.float32)[:, None, None, :] - _LAB_PROTOTYPES[None]) * _LAB_WEIGHTS
-    logits = (diff * diff).sum(axis=3).min(axis=2) * np.float32(-0.5 / (sigma * sigma))
+    x = lab_pixels.astype(np.float32) * _LAB_WEIGHTS
+    # squared distances to the (C * 2) weighted prototypes as |x|^2 - 2 x.p + |p|^2 (one matrix product)
+    d2 = (x * x).sum(axis=1, keepdims=True) - 2.0 * (x @ _PROTO_W.T) + _PROTO_SQ
+    logits = d2.reshape(len(x), len(COLOURS), 2).min(axis=2) * np.float32(-0.5 / (sigma * sigma))
     probs = np.exp(logits - logits.max(axis=1, keepdims=True))
     mean = (probs / probs.sum(axis=1, keepdims=True)).mean(axis=0)
-    return {c: float(p) for c, p in zip(COLOURS, mean, strict=True)}
+    return dict(zip(COLOURS, mean.tolist(), strict=True))
 
 
 def hsv_histogram(hsv_roi: np.ndarray, mask_roi: np.ndarray, bins: tuple[int, int, int] = (8, 3, 3)) -> np.ndarray:

@@ -1,11 +1,14 @@
 """Material probabilities (plastic, paper, ceramic) of a cup from its pixels.
 
-Seven statistics of the cup's pixels (:func:`material_features`) and a
-nearest-centroid softmax, with one set of centroids per detected colour (a
-black ceramic cup and a white one shine differently). The centroids shipped in
-``material_fit.json`` were fitted on the simulator's renders of two tuning
-scenes (``bench/fit_material.py``); they mean nothing for other imagery, where
-:meth:`MaterialModel.uniform` (no information) or a refit is the honest choice.
+Seven statistics of the cup's pixels (:func:`material_features`) and a Gaussian
+classifier with one model per detected colour (a black ceramic cup and a white
+one shine differently): class means and one covariance shared by the three
+materials (linear discriminant analysis), probabilities = softmax of
+``-d^2 / (2 temperature)`` with ``d`` the Mahalanobis distance. Without a
+covariance the model is a nearest-centroid softmax on scaled features. The model
+shipped in ``material_fit.json`` was fitted on the simulator's renders of eight
+tuning scenes (``bench/fit_material.py``); it means nothing for other imagery,
+where :meth:`MaterialModel.uniform` (no information) or a refit is the honest choice.
 """
 
 from __future__ import annotations
@@ -21,6 +24,18 @@ __all__ = ["MATERIALS", "MaterialModel", "material_features"]
 
 MATERIALS: tuple[str, ...] = ("plastic", "paper", "ceramic")
 N_FEATURES = 7
+
+
+def _percentiles(ordered: np.ndarray, qs: tuple[float, ...]) -> list[float]:
+    """Percentiles (fractions ``qs``) of sorted values, linear interpolation as ``np.percentile``."""
+    out = []
+    n = len(ordered)
+    for q in qs:
+        pos = q * (n - 1)
+        i = int(pos)
+        j = min(i + 1, n - 1)
+        out.append(float(ordered[i]) + (float(ordered[j]) - float(ordered[i])) * (pos - i))
+    return out
 
 
 def material_features(hsv_roi: np.ndarray, mask: np.ndarray) -> np.ndarray:
@@ -41,7 +56,7 @@ def material_features(hsv_roi: np.ndarray, mask: np.ndarray) -> np.ndarray:
     vals = v[inside]
     highlight = float(np.mean((vals > 0.92 * max(vals.max(), 1.0)) & (sat < 60)))
     texture = float(np.std((v - smooth)[inside])) / 255.0
-    lo, hi = np.percentile(vals, [10, 90])
+    lo, hi = _percentiles(np.sort(vals), (0.1, 0.9))
     rows = np.flatnonzero(inside.any(axis=1))
     cols = np.flatnonzero(inside.any(axis=0))
     h, w = rows[-1] - rows[0] + 1, cols[-1] - cols[0] + 1
@@ -54,16 +69,18 @@ def material_features(hsv_roi: np.ndarray, mask: np.ndarray) -> np.ndarray:
 
 @dataclass(frozen=True, slots=True)
 class MaterialModel:
-    """Nearest-centroid classifier: per colour key an (M, F) centroid array; (F,) scales.
+    """Per colour key an (M, F) array of class means and optionally an (F, F) shared
+    precision matrix (inverse covariance of the scaled features); (F,) scales.
 
-    Key ``"*"`` serves colours without their own centroids. No centroids at all
-    means uniform probabilities.
+    Key ``"*"`` serves colours without their own model. No centroids at all means
+    uniform probabilities; a key without a precision matrix is nearest-centroid.
     """
 
     centroids: dict[str, np.ndarray] = field(default_factory=dict)
     scales: np.ndarray = field(default_factory=lambda: np.ones(N_FEATURES, np.float32))
     temperature: float = 1.0
     source: str = "uniform"
+    precision: dict[str, np.ndarray] = field(default_factory=dict)
 
     @classmethod
     def uniform(cls) -> MaterialModel:
@@ -80,32 +97,44 @@ class MaterialModel:
     def from_json(cls, text: str) -> MaterialModel:
         data = json.loads(text)
         return cls({k: np.asarray(v, np.float32) for k, v in data["centroids"].items()},
-                   np.asarray(data["scales"], np.float32), float(data["temperature"]), data["source"])
+                   np.asarray(data["scales"], np.float32), float(data["temperature"]), data["source"],
+                   {k: np.asarray(v, np.float64) for k, v in data.get("precision", {}).items()})
 
     def to_json(self) -> str:
+        def rows(a: np.ndarray) -> list[list[float]]:
+            return [[round(float(x), 6) for x in row] for row in a]
+
         return json.dumps({"source": self.source, "temperature": self.temperature,
                            "scales": [round(float(v), 6) for v in self.scales],
-                           "centroids": {k: [[round(float(x), 6) for x in row] for row in v]
-                                         for k, v in sorted(self.centroids.items())}}, indent=1, sort_keys=True)
+                           "centroids": {k: rows(v) for k, v in sorted(self.centroids.items())},
+                           "precision": {k: rows(v) for k, v in sorted(self.precision.items())}},
+                          indent=1, sort_keys=True)
 
     @classmethod
     def fit(cls, features: np.ndarray, labels: list[str], colours: list[str] | None = None,
-            temperature: float = 1.0, source: str = "fit") -> MaterialModel:
-        """Centroids from (N, F) features of cups labelled with :data:`MATERIALS` names.
+            temperature: float = 1.0, source: str = "fit", covariance: bool = True) -> MaterialModel:
+        """Class means (and shared covariances) from (N, F) features of cups labelled with
+        :data:`MATERIALS` names.
 
-        With ``colours``, one centroid set per colour (plus ``"*"`` over all).
+        With ``colours``, one model per colour (plus ``"*"`` over all).
         """
         labels_arr = np.asarray(labels)
         scales = features.std(axis=0) + 1e-6
-
-        def centroids(rows: np.ndarray) -> np.ndarray:
-            return np.stack([features[rows & (labels_arr == m)].mean(axis=0) if (rows & (labels_arr == m)).any()
-                             else np.full(features.shape[1], np.inf) for m in MATERIALS]).astype(np.float32)
-
-        out = {"*": centroids(np.ones(len(labels_arr), bool))}
-        for colour in sorted(set(colours or [])):
-            out[colour] = centroids(np.asarray(colours) == colour)
-        return cls(out, scales.astype(np.float32), temperature, source)
+        z = features / scales
+        centroids, precision = {}, {}
+        keys = [("*", np.ones(len(labels_arr), bool))]
+        keys += [(c, np.asarray(colours) == c) for c in sorted(set(colours or []))]
+        for key, rows in keys:
+            means = np.stack([features[rows & (labels_arr == m)].mean(axis=0) if (rows & (labels_arr == m)).any()
+                              else np.full(features.shape[1], np.inf) for m in MATERIALS])
+            centroids[key] = means.astype(np.float32)
+            if covariance:
+                resid = [z[rows & (labels_arr == m)] - means[i] / scales for i, m in enumerate(MATERIALS)
+                         if (rows & (labels_arr == m)).sum() > 1]
+                if resid and sum(len(r) for r in resid) > 2 * features.shape[1]:
+                    cov = np.cov(np.concatenate(resid).T) + 1e-6 * np.eye(features.shape[1])
+                    precision[key] = np.linalg.inv(cov)
+        return cls(centroids, scales.astype(np.float32), temperature, source, precision)
 
     def probabilities(self, hsv_roi: np.ndarray, mask: np.ndarray, colour: str = "*") -> dict[str, float]:
         """Probability per material for one cup crop."""
@@ -113,10 +142,16 @@ class MaterialModel:
 
     def from_features(self, f: np.ndarray, colour: str = "*") -> dict[str, float]:
         """Probability per material for one (F,) feature vector of a cup of ``colour``."""
-        centroids = self.centroids.get(colour, self.centroids.get("*"))
+        key = colour if colour in self.centroids else "*"
+        centroids = self.centroids.get(key)
         if centroids is None:
             return {m: 1.0 / len(MATERIALS) for m in MATERIALS}
-        d2 = (((centroids - f) / self.scales) ** 2).sum(axis=1)
+        diff = ((centroids - f) / self.scales).astype(np.float64)
+        finite = np.isfinite(diff).all(axis=1)
+        diff[~finite] = 0.0
+        precision = self.precision.get(key)
+        d2 = (diff @ precision * diff).sum(axis=1) if precision is not None else (diff * diff).sum(axis=1)
+        d2[~finite] = np.inf
         logits = np.where(np.isfinite(d2), -d2 / (2.0 * self.temperature), -np.inf)
         e = np.exp(logits - logits.max())
         e /= e.sum()

@@ -42,6 +42,7 @@ class SimEvaluation:
     """Counts over all evaluated frames: cups, people, reach angle errors (degrees)."""
 
     cups: DetectionCounts = field(default_factory=DetectionCounts)
+    held: DetectionCounts = field(default_factory=DetectionCounts)  # the cups held by a person (tp, fn)
     people: DetectionCounts = field(default_factory=DetectionCounts)
     reach_errors: list[float] = field(default_factory=list)
     frames: int = 0
@@ -55,6 +56,7 @@ class SimEvaluation:
             "cup": {"tp": c.tp, "fp": c.fp, "fn": c.fn, "precision": c.precision, "recall": c.recall,
                     "colour_accuracy": c.attribute_accuracy("colour"),
                     "material_accuracy": c.attribute_accuracy("material")},
+            "held_cup": {"tp": self.held.tp, "fn": self.held.fn, "recall": self.held.recall},
             "person": {"tp": p.tp, "fp": p.fp, "fn": p.fn, "precision": p.precision, "recall": p.recall},
             "reach": {"cases": len(errors),
                       "median_deg": float(np.median(errors)) if len(errors) else None,
@@ -117,12 +119,24 @@ def evaluate_scene(scene: Any, views: Iterable[int] | None = None, step: int = 1
         for f, image, detector in _frames(scene, view, step, background_frames, params, plate, material):
             found = detector.detect(image, view, f)
             cups_true, people_true = truth_boxes(scene, view, f, min_vis)
-            count_frame(result.cups, [d for d in found.detections if d.label == "cup"], cups_true)
+            pairs = count_frame(result.cups, [d for d in found.detections if d.label == "cup"], cups_true)
+            _add_held(result.held, scene, view, f, cups_true, {g for _, g in pairs})
             people = [d for d in found.detections if d.label == "person"]
             pairs = count_frame(result.people, people, people_true)
             _add_reach(result, scene, view, f, found.poses, people, people_true, pairs)
             result.frames += 1
     return result
+
+
+def _add_held(counts: DetectionCounts, scene: Any, view: int, f: int, truths: list[TruthBox],
+              matched: set[int]) -> None:
+    """Recall of the cups held by someone in frame ``f`` (truths in :func:`truth_boxes` order)."""
+    visible = np.flatnonzero(scene.truths[view].obj_reason[f] == VISIBLE)
+    held = scene.timeline.held_by[f, visible] >= 0
+    for g, t in enumerate(truths):
+        if held[g] and not t.ignore:
+            counts.tp += int(g in matched)
+            counts.fn += int(g not in matched)
 
 
 def _add_reach(result: SimEvaluation, scene: Any, view: int, f: int, poses: tuple[Pose, ...], people: list,
@@ -141,16 +155,15 @@ def material_samples(scene: Any, step: int = 20, min_vis: float = 0.5,
     """Material features of detected cups matched to true cups, with true material and colour.
 
     Renders with the empty-room plate; used to fit :class:`MaterialModel` on tuning scenes.
+    The candidates are the detector's accepted cups (:meth:`BuiltinDetector.candidates`).
     """
-    import cv2
-
     from perception.detect.evaluate import match_frame
     from perception.records import Detection
 
     feats, materials, colours = [], [], []
     for view in range(len(scene.truths)):
         for f, image, detector in _frames(scene, view, step, 0, params, plate=True):
-            candidates = detector._cups(image, cv2.cvtColor(image, cv2.COLOR_BGR2HSV))
+            candidates = detector.candidates(image)
             cups = [Detection(view, f, tuple(map(float, c.box)), c.score, "cup") for c in candidates]
             truths, _ = truth_boxes(scene, view, f, min_vis)
             for d, g in match_frame(cups, truths):
