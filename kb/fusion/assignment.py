@@ -260,7 +260,7 @@ def resolve_views(
         return _per_view(cost, view, missed_cost, new_cost, frame, np.unique(view))
     reduced = cost - missed_cost[:, view]
     best = reduced.argmin(axis=0)
-    take = reduced[best, np.arange(m)] < new_cost
+    take = np.minimum.reduce(reduced, axis=0) < new_cost  # the value at ``best``
     counts = np.bincount(view[take] * n + best[take], minlength=1)
     if not np.count_nonzero(counts > 1):
         cols = np.flatnonzero(take)

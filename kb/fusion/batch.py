@@ -60,7 +60,10 @@ class ViewBatch:
         """(M, K) int64 most likely class per attribute key."""
         if not self.attr_prob:
             return np.zeros((len(self.view), 0), dtype=np.int64)
-        return np.column_stack([p.argmax(axis=1) for p in self.attr_prob])
+        out = np.empty((len(self.view), len(self.attr_prob)), dtype=np.int64)
+        for k, p in enumerate(self.attr_prob):
+            out[:, k] = p.argmax(axis=1)
+        return out
 
 
 def stack_views(views: Sequence[ViewProposals], kind: int) -> ViewBatch:
@@ -82,6 +85,16 @@ def stack_views(views: Sequence[ViewProposals], kind: int) -> ViewBatch:
         attr_prob=tuple(np.concatenate([v.obj_attr_prob[k] for v in views]) for k in range(n_keys)),
         index=np.concatenate([np.arange(c) for c in counts] or [np.zeros(0)]).astype(np.int64),
     )
+
+
+#: (2,) pixel offset one row down the image.
+ONE_PIXEL_DOWN = np.array([0.0, 1.0])
+
+
+def norm(x: np.ndarray, axis: int) -> np.ndarray:
+    """``np.linalg.norm(x, axis=axis)`` of a real array: the same expression numpy evaluates
+    (``sqrt(add.reduce(x * x, axis))``) without its argument handling."""
+    return np.sqrt(np.add.reduce(x * x, axis=axis))
 
 
 def _quiet_divide(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -183,7 +196,7 @@ class CameraRig:
         The vertical image direction is the one that back-projection stretches most on a
         horizontal plane, so this bounds how far one pixel of box noise moves the point.
         """
-        return np.linalg.norm(self.backproject(uv + np.array([0.0, 1.0]), view, z) - world, axis=1)
+        return norm(self.backproject(uv + ONE_PIXEL_DOWN, view, z) - world, axis=1)
 
     def visible(self, points: np.ndarray) -> np.ndarray:
         """(V, N) bool: world points (N, 3) in front of each camera and inside its image."""

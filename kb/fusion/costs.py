@@ -28,7 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy as sp
 
-from kb.fusion.batch import CameraRig, ViewBatch
+from kb.fusion.batch import ONE_PIXEL_DOWN, CameraRig, ViewBatch, norm
 from kb.fusion.config import EnergyWeights, FusionConfig
 from kb.fusion.energies import P_FLOOR, appearance_energy, attribute_energy, detection_energy
 
@@ -95,7 +95,7 @@ def _rays(x: CostInputs) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Camera centres (M, 3), rays through the ground points (M, 3), rays one pixel lower (M, 3)."""
     b = x.batch
     return (x.rig.centre[b.view], x.rig.rays(b.uv, b.view),
-            x.rig.rays(b.uv + np.array([0.0, 1.0]), b.view))  # fmt: skip
+            x.rig.rays(b.uv + ONE_PIXEL_DOWN, b.view))  # fmt: skip
 
 
 def _tolerance(x: CostInputs, c: np.ndarray, down: np.ndarray, world: np.ndarray,
@@ -104,7 +104,7 @@ def _tolerance(x: CostInputs, c: np.ndarray, down: np.ndarray, world: np.ndarray
 
     The back-projected pixel is :meth:`CameraRig.metres_per_pixel`, from the rays already built.
     """
-    mpp = np.linalg.norm(x.rig.on_plane(c, down, z) - world, axis=1)
+    mpp = norm(x.rig.on_plane(c, down, z) - world, axis=1)
     return np.maximum(gate, _finite(gate_box * x.batch.height * mpp))
 
 
@@ -247,7 +247,7 @@ def _holder_next(x: CostInputs, cfg: FusionConfig, world_held: np.ndarray):  # t
     m = len(world_held)
     if not len(x.kappa):
         return np.zeros(m, np.int64), np.zeros(m, dtype=bool)
-    reach = np.linalg.norm(world_held[:, None, :2] - x.kappa[None, :, :2], axis=2)
+    reach = norm(world_held[:, None, :2] - x.kappa[None, :, :2], axis=2)
     reach[:, ~x.agent_alive] = np.inf
     return reach.argmin(axis=1) + 1, reach.min(axis=1) <= cfg.reach
 
@@ -275,9 +275,9 @@ def object_cost(x: CostInputs, cfg: FusionConfig) -> ObjectCost:
     b = x.batch
     m = len(b)
     held = x.holder > 0
-    kappa_prev = np.concatenate([x.kappa_prev, x.kappa[len(x.kappa_prev) :]])
     expected = x.pos.copy()  # a held object moves with its holder (E_{L_o} and E_S)
     if np.count_nonzero(held):
+        kappa_prev = np.concatenate([x.kappa_prev, x.kappa[len(x.kappa_prev) :]])
         expected[held] += (x.kappa - kappa_prev)[x.holder[held] - 1]
     c, d, down = _rays(x)
     world_free = x.rig.surfaces_hit(c, d, cfg.surfaces, cfg.object_z)
