@@ -154,7 +154,34 @@ def _smooth(runs: list[StateRun], min_frames: int, noop_frames: int) -> list[Sta
 
     runs = merge(runs)
     runs = merge([r for r in runs if r.end - r.start >= min_frames] or runs)
-    return merge([_unhold(runs, i, noop_frames) for i in range(len(runs))])
+    return _one_holder(merge([_unhold(runs, i, noop_frames) for i in range(len(runs))]))
+
+
+def _one_holder(runs: list[StateRun]) -> list[StateRun]:
+    """Consecutive held runs with different holders become one, held by the agent who held
+    it longest: the vocabulary has no hand-over, so two holders in a row are a tracker's
+    confusion of the hands (a hand-over left in would make the later ``put`` fail).
+
+    >>> rs = [StateRun(0, "held", "a1", 0, 5), StateRun(0, "held", "a2", 5, 30), StateRun(0, "at", "t", 30, 40)]
+    >>> [(r.value, r.start, r.end) for r in _one_holder(rs)]
+    [('a2', 0, 30), ('t', 30, 40)]
+    """
+    out: list[StateRun] = []
+    group: list[StateRun] = []
+    for r in [*runs, None]:
+        if r is not None and r.relation == "held" and group:
+            group.append(r)
+            continue
+        if group:
+            frames: dict[str, int] = {}
+            for g in group:
+                frames[g.value] = frames.get(g.value, 0) + g.end - g.start
+            who = max(sorted(frames), key=lambda v: frames[v])
+            out.append(StateRun(group[0].entity, "held", who, group[0].start, group[-1].end))
+            group = []
+        if r is not None:
+            (group if r.relation == "held" else out).append(r)
+    return out
 
 
 def _unhold(runs: list[StateRun], i: int, noop_frames: int) -> StateRun:
@@ -192,7 +219,7 @@ def _object_events(parsed: ParsedScene, min_frames: int, noop_frames: int) -> tu
             conf = min(1.0, min(prev.end - prev.start, cur.end - cur.start) / 30.0)
             if cur.relation == "held":
                 if prev.relation == "held":
-                    continue  # hand-over between agents: not in the vocabulary
+                    continue  # hand-over between agents: not in the vocabulary (see _one_holder)
                 events.append((cur.start, Term("take", (cur.value, o)), conf))
             elif prev.relation == "held":
                 events.append((cur.start, Term("put", (prev.value, o, cur.value)), conf))

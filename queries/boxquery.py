@@ -36,6 +36,8 @@ GATE_PX = 40.0  # locating a query box: farthest projected entity accepted, pixe
 HIP_Z = 0.9  # metres, height of the point matched to a person's box centre
 SNAP_PX = 12.0
 MATCH_IOU = 0.3  # a query box and a detection of the same thing
+WINDOW = 10  # frames either side of t_o searched for the query object's detection
+NEAR_IOU = 0.5  # ... with this IoU
 #: Step 2 fallback: without a belief about the located entity, ask about its predecessors.
 PREDECESSORS = True
 #: A predecessor's track ends at most this many frames after its successor's birth.
@@ -90,11 +92,13 @@ class BoxQA:
         ok &= self.world.rooms[r].contains(pos[:, :2])
         return uv, ok
 
-    def _by_detection(self, tables, kind: int, view: int, frame: int, box) -> int | None:  # type: ignore[no-untyped-def]
-        """Entity assigned to the detection of best IoU with ``box`` (None: no such match)."""
+    def _by_detection(self, tables, kind: int, view: int, frame: int, box,  # type: ignore[no-untyped-def]
+                      threshold: float = MATCH_IOU) -> int | None:
+        """Entity assigned to the detection of best IoU (> ``threshold``) with ``box`` (None:
+        no such match)."""
         from queries.exp2 import iou
 
-        if view >= len(tables) or len(self.parse.assigned) == 0:
+        if view >= len(tables) or len(self.parse.assigned) == 0 or frame < 0:
             return None
         table = tables[view]
         a, b = np.searchsorted(table.frame, [frame, frame + 1])
@@ -102,18 +106,24 @@ class BoxQA:
             return None
         scores = [iou(box, tuple(r)) for r in table.box[a:b].astype(np.float64)]
         p = int(np.argmax(scores))
-        if scores[p] <= MATCH_IOU:
+        if scores[p] <= threshold:
             return None
         asg = self.parse.assigned
         hit = asg[(asg[:, 0] == view) & (asg[:, 1] == frame) & (asg[:, 2] == kind) & (asg[:, 3] == p)]
         return int(hit[0, 4]) if len(hit) else None
 
     def locate_object(self, view: int, frame: int, box) -> str | None:  # type: ignore[no-untyped-def]
-        """The entity of the matching detection, else the joint object whose projection is
-        nearest the box's bottom centre."""
-        e = self._by_detection(self.detections, 0, view, frame, box)
-        if e is not None and e < len(self.parse.names) and self.parse.names[e]:
-            return self.parse.names[e]
+        """The entity most often given the matching detection (IoU > ``MATCH_IOU`` at
+        ``frame``, counted twice; > ``NEAR_IOU`` up to ``WINDOW`` frames away), else the joint
+        object whose projection is nearest the box's bottom centre."""
+        votes: dict[str, int] = {}
+        for dt in range(-WINDOW, WINDOW + 1):
+            # robust to a missed or misassigned detection at t_o: the box a few frames away
+            e = self._by_detection(self.detections, 0, view, frame + dt, box, MATCH_IOU if dt == 0 else NEAR_IOU)
+            if e is not None and e < len(self.parse.names) and self.parse.names[e]:
+                votes[self.parse.names[e]] = votes.get(self.parse.names[e], 0) + (2 if dt == 0 else 1)
+        if votes:
+            return max(sorted(votes), key=lambda n: votes[n])
         ent, pos, _ = self.parse.objects_at(frame)
         if len(ent) == 0:
             return None
@@ -285,8 +295,9 @@ class BoxQA:
         """Answer ``(t_o, b_o, b_h, t_q)`` queries in one view (person's box at ``t_q``)."""
         return self.multi_view([(view, t_o, b_o, view, t_q, b_h, t_q) for t_o, b_o, b_h, t_q in queries])
 
-    def reach_target(self, view: int, frame: int, box, poses) -> str | None:  # type: ignore[no-untyped-def]
-        """The object nearest the person's right hand pushed along the forearm (pixels)."""
+    def reach_target(self, view: int, frame: int, box, poses, agent: str | None = None) -> str | None:  # type: ignore[no-untyped-def]
+        """The object nearest the person's right hand pushed along the forearm (pixels):
+        a free object or one ``agent`` already holds (the grasp may be seen early)."""
         sel = np.flatnonzero(poses.frame == frame)
         if len(sel) == 0:
             return None
@@ -300,14 +311,15 @@ class BoxQA:
         if len(ent) == 0:
             return None
         uv, ok = self._project(view, pos)
-        d = np.where(ok & (holder == 0), np.linalg.norm(uv - hand, axis=1), np.inf)
+        mine = self.parse.agent_names.index(agent) + 1 if agent in self.parse.agent_names else 0
+        d = np.where(ok & ((holder == 0) | (holder == mine)), np.linalg.norm(uv - hand, axis=1), np.inf)
         j = int(d.argmin())
         return self.parse.names[ent[j]] if np.isfinite(d[j]) else None
 
     def helping(self, b_h, t_q: int, poses, view: int = 0) -> BoxAnswer:  # type: ignore[no-untyped-def]
         """Which object to give the person at ``b_h`` at ``t_q``: ``should_give`` after a reach."""
         agent = self.locate_agent(view, t_q, b_h)
-        target = self.reach_target(view, t_q, b_h, poses)
+        target = self.reach_target(view, t_q, b_h, poses, agent)
         if not (agent and target):
             return BoxAnswer(-1, None, None, target, agent, f"step 1: agent {agent}, target {target}")
         ex = self.parse.extraction
@@ -324,5 +336,6 @@ class BoxQA:
         names = [self.parse.names[e] for e in ent]
         if give not in names:
             return BoxAnswer(-1, None, None, give, agent, f"give {give}: not live at {t_q}")
-        view_a, box = self._draw(pos[names.index(give)], t_q)
+        i = names.index(give)
+        view_a, box = self._own_box(int(ent[i]), t_q) or self._draw(pos[i], t_q)
         return BoxAnswer(view_a, box, None, give, agent, f"{agent} reaches {target}; give {give}")

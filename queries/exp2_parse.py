@@ -45,11 +45,17 @@ UNSEEN_FRAMES = 60
 UNSEEN_DETECTIONS = 3
 HAND_FRAMES = 10
 PUT_REACH = 0.35
-#: Unseen while held: a ``held`` run in which the object goes undetected for at least
-#: ``UNSEEN_FRAMES`` frames while its holder is detected on at least ``HOLDER_SEEN`` of
-#: them was put down where it was last seen (nearest place within ``PUT_REACH``); a
-#: carried object next to a visible person is seen (docs/experiment2.md).
+#: Unseen while held: a ``held`` run whose object goes undetected for its last
+#: ``UNSEEN_FRAMES`` frames or more, while its holder is detected on at least
+#: ``HOLDER_SEEN`` of them, was put down where it was last seen (nearest place within
+#: ``PUT_REACH``). An object seen again in the same hands was carried (hidden by the body).
 HOLDER_SEEN = 0.5
+#: Unseen origins: an object first seen held, within ``PUT_REACH`` of a floor container
+#: (a place lower than ``FLOOR_Z`` m: baskets and boxes, whose contents the cameras do not
+#: see), was taken out of it: it rested there from frame 0.
+FLOOR_Z = 0.1
+#: End held runs where the holder's wrists leave the object (queries/exp2_hands.py).
+HANDS = True
 #: Appearance vocabulary of the voted attributes: detector label as ``kind``.
 CLASSES = {"colour": COLOURS, "material": MATERIALS, "kind": LABELS}
 
@@ -203,8 +209,8 @@ def _split_held(run: StateRun, res, obj_frames: np.ndarray, holder_frames: np.nd
         return [run]
     out, cur = [], run.start
     for a, b in zip(seen.tolist(), [*seen[1:].tolist(), run.end], strict=True):
-        if b - a - 1 < UNSEEN_FRAMES:
-            continue
+        if b - a - 1 < UNSEEN_FRAMES or b != run.end:
+            continue  # short, or seen again in the same hands (carried, hidden by the body)
         gap = np.count_nonzero((holder_frames > a) & (holder_frames < b))
         row = np.flatnonzero((res.entity == run.entity) & (res.frame == a))
         place = _nearest_place(res.position[row[0], :2], regions) if len(row) else None
@@ -229,6 +235,21 @@ def unseen_holds(runs: list[StateRun], res, regions: list[Place]) -> list[StateR
         obj_frames = np.unique(obj[obj[:, 4] == r.entity, 1])
         holder_frames = np.unique(ag[ag[:, 4] == int(r.value[5:]), 1])
         out += _split_held(r, res, obj_frames, holder_frames, regions)
+    return out
+
+
+def unseen_origins(runs: list[StateRun], res, regions: list[Place]) -> list[StateRun]:  # type: ignore[no-untyped-def]
+    """``runs`` with an ``at`` run on a floor container before objects born held next to one."""
+    floor = [p for p in regions if p.z < FLOOR_Z]
+    out: list[StateRun] = []
+    for i, r in enumerate(runs):
+        first = i == 0 or runs[i - 1].entity != r.entity
+        if first and floor and r.relation == "held" and r.start > 0:
+            row = np.flatnonzero((res.entity == r.entity) & (res.frame == r.start))
+            place = _nearest_place(res.position[row[0], :2], floor) if len(row) else None
+            if place is not None:
+                out.append(StateRun(r.entity, "at", place, 0, r.start))
+        out.append(r)
     return out
 
 
@@ -280,6 +301,11 @@ def parse_from_fusion(scene, config: FusionConfig | None = None, reid: bool = RE
     regions, specs = places_of(scene.world)
     keep = np.array([bool(names[e]) for e in res.entity], dtype=bool)
     runs = unseen_holds(unseen_puts(state_runs(res, regions, scene.n_frames - 1), res, regions), res, regions)
+    if HANDS:
+        from queries.exp2_hands import hand_releases
+
+        runs = hand_releases(runs, res, scene, regions, _nearest_place)
+    runs = unseen_origins(runs, res, regions)
     runs = [r for r in runs if names[r.entity]]
     runs = [r for r in runs if r.relation == "at" or agent_names[int(r.value[5:])]]
     obj_names = tuple(n for n in names if n)

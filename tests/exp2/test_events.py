@@ -101,18 +101,75 @@ def test_held_object_unseen_beside_its_seen_holder_was_put_down() -> None:
     from queries.exp2_parse import unseen_holds
 
     places = [Place("basket2", 9.35, 1.85, 9.65, 2.15, 0.03)]
-    # entity 0 "held" by agent 0 over frames 0-199, detected on 0-20 (last above the basket)
-    # and 150-199; agent 0 is detected throughout: put in the basket at 21, taken at 150.
+    # entity 0 "held" by agent 0 over frames 0-149, detected on 0-20 (last above the basket),
+    # then "held" by agent 1 (seen again at 150): agent 0 is detected throughout, so the
+    # object was put in the basket at 21.
     frame = np.arange(200)
     pos = np.tile([9.3, 2.2, 1.0], (200, 1))
     obj = [(0, f, 0, 0, 0) for f in [*range(21), *range(150, 200)]]
     ag = [(0, f, 1, 0, 0) for f in range(200)]
     res = SimpleNamespace(frame=frame, entity=np.zeros(200, dtype=np.int64), position=pos,
                           assigned=np.array(obj + ag, dtype=np.int64))
-    out = unseen_holds([StateRun(0, "held", "agent0", 0, 200)], res, places)
+    runs = [StateRun(0, "held", "agent0", 0, 150), StateRun(0, "held", "agent1", 150, 200)]
+    out = unseen_holds(runs, res, places)
     assert [(r.relation, r.value, r.start, r.end) for r in out] == [
-        ("held", "agent0", 0, 21), ("at", "basket2", 21, 150), ("held", "agent0", 150, 200)]
+        ("held", "agent0", 0, 21), ("at", "basket2", 21, 150), ("held", "agent1", 150, 200)]
+    # seen again in the same hands: carried (hidden by the body), the run stands
+    carried = [StateRun(0, "held", "agent0", 0, 200)]
+    assert unseen_holds(carried, res, places) == carried
     # the holder unseen too (carried through the corridor): the run stands
     res_away = SimpleNamespace(frame=frame, entity=res.entity, position=pos, assigned=np.array(obj, dtype=np.int64))
-    assert unseen_holds([StateRun(0, "held", "agent0", 0, 200)], res_away, places) == [
-        StateRun(0, "held", "agent0", 0, 200)]
+    assert unseen_holds(runs[:1], res_away, places) == runs[:1]
+
+
+def test_object_first_seen_held_beside_a_basket_came_out_of_it() -> None:
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from kb.fusion import Place
+    from kb.fusion.states import StateRun
+    from queries.exp2_parse import unseen_origins
+
+    places = [Place("table1", 1.7, 1.5, 3.3, 2.5, 0.75), Place("basket1", 4.35, 1.85, 4.65, 2.15, 0.03)]
+    frame = np.concatenate([np.arange(100, 200), np.arange(100, 200)])
+    entity = np.repeat([0, 1], 100)
+    pos = np.zeros((200, 3))
+    pos[:100] = [4.2, 2.3, 1.0]  # born held next to the basket
+    pos[100:] = [2.5, 2.6, 1.0]  # born held next to the table (not a hiding place)
+    res = SimpleNamespace(frame=frame, entity=entity, position=pos)
+    runs = [StateRun(0, "held", "agent0", 100, 200), StateRun(1, "held", "agent0", 100, 200)]
+    out = unseen_origins(runs, res, places)
+    assert out == [StateRun(0, "at", "basket1", 0, 100), *runs]
+
+
+def test_held_run_ends_where_the_wrists_leave_the_object() -> None:
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from kb.fusion import Place
+    from kb.fusion.states import StateRun
+    from queries.exp2_hands import hand_releases
+    from queries.exp2_parse import _nearest_place
+
+    places = [Place("table1", 1.7, 1.5, 3.3, 2.5, 0.75)]
+    T = 100
+    frame = np.arange(T)
+    # one view: the cup's box stays at (300, 300); the wrists are on it until frame 40,
+    # then 80 px away (the person stands by the table, hands down)
+    objs = SimpleNamespace(frame=frame, box=np.tile([295.0, 290.0, 10.0, 20.0], (T, 1)))
+    kp = np.zeros((T, 17, 3))
+    kp[:, 9:11, :2] = [300.0, 300.0]
+    kp[40:, 9:11, :2] = [300.0, 380.0]
+    poses = SimpleNamespace(frame=frame, keypoints=kp)
+    asg = np.array([(0, f, 0, 0, 0) for f in range(T)] + [(0, f, 1, 0, 0) for f in range(T)], dtype=np.int64)
+    res = SimpleNamespace(frame=frame, entity=np.zeros(T, dtype=np.int64), position=np.tile([1.8, 1.6, 1.0], (T, 1)),
+                          assigned=asg)
+    scene = SimpleNamespace(objects=[objs], poses=[poses])
+    out = hand_releases([StateRun(0, "held", "agent0", 0, T)], res, scene, places, _nearest_place)
+    assert out == [StateRun(0, "held", "agent0", 0, 40), StateRun(0, "at", "table1", 40, T)]
+    # wrists on the object throughout: still held
+    kp[40:, 9:11, :2] = [300.0, 300.0]
+    assert hand_releases([StateRun(0, "held", "agent0", 0, T)], res, scene, places, _nearest_place) == [
+        StateRun(0, "held", "agent0", 0, T)]
