@@ -295,16 +295,28 @@ class BoxQA:
         """Answer ``(t_o, b_o, b_h, t_q)`` queries in one view (person's box at ``t_q``)."""
         return self.multi_view([(view, t_o, b_o, view, t_q, b_h, t_q) for t_o, b_o, b_h, t_q in queries])
 
+    @staticmethod
+    def _pose_of(poses, frame: int, box) -> int | None:  # type: ignore[no-untyped-def]
+        """Row of the person detection matching ``box`` (IoU > ``MATCH_IOU``) at ``frame``,
+        else at the nearest frame up to ``WINDOW`` away (a missed detection); None if none."""
+        from queries.exp2 import iou
+
+        for dt in sorted(range(-WINDOW, WINDOW + 1), key=abs):
+            sel = np.flatnonzero(poses.frame == frame + dt)
+            if len(sel) == 0:
+                continue
+            scores = [iou(box, tuple(float(v) for v in poses.box[i])) for i in sel]
+            k = int(np.argmax(scores))
+            if scores[k] > MATCH_IOU:
+                return int(sel[k])
+        return None
+
     def reach_target(self, view: int, frame: int, box, poses, agent: str | None = None) -> str | None:  # type: ignore[no-untyped-def]
         """The object nearest the person's right hand pushed along the forearm (pixels):
         a free object or one ``agent`` already holds (the grasp may be seen early)."""
-        sel = np.flatnonzero(poses.frame == frame)
-        if len(sel) == 0:
+        i = self._pose_of(poses, frame, box)
+        if i is None:
             return None
-        b = np.asarray(box, dtype=np.float64)
-        centre = b[:2] + b[2:] / 2
-        boxes = poses.box[sel].astype(np.float64)
-        i = sel[int(np.linalg.norm(boxes[:, :2] + boxes[:, 2:] / 2 - centre, axis=1).argmin())]
         kp = poses.keypoints[i].astype(np.float64)
         hand = kp[WRIST, :2] + 0.5 * (kp[WRIST, :2] - kp[ELBOW, :2])
         ent, pos, holder = self.parse.objects_at(frame)

@@ -54,6 +54,8 @@ HOLDER_SEEN = 0.5
 #: (a place lower than ``FLOOR_Z`` m: baskets and boxes, whose contents the cameras do not
 #: see), was taken out of it: it rested there from frame 0.
 FLOOR_Z = 0.1
+BIRTH_FLICKER = 10
+ORIGIN_REACH = 0.5  # metres from the mean of its first HAND_FRAMES held positions
 #: End held runs where the holder's wrists leave the object (queries/exp2_hands.py).
 HANDS = True
 #: Appearance vocabulary of the voted attributes: detector label as ``kind``.
@@ -195,10 +197,10 @@ def unseen_puts(runs: list[StateRun], res, regions: list[Place]) -> list[StateRu
     return out
 
 
-def _nearest_place(xy: np.ndarray, regions: list[Place]) -> str | None:
+def _nearest_place(xy: np.ndarray, regions: list[Place], reach: float = PUT_REACH) -> str | None:
     d = _region_distance(xy, regions)
     best = int(d.argmin())
-    return regions[best].name if d[best] <= PUT_REACH else None
+    return regions[best].name if d[best] <= reach else None
 
 
 def _split_held(run: StateRun, res, obj_frames: np.ndarray, holder_frames: np.ndarray,  # type: ignore[no-untyped-def]
@@ -239,17 +241,33 @@ def unseen_holds(runs: list[StateRun], res, regions: list[Place]) -> list[StateR
 
 
 def unseen_origins(runs: list[StateRun], res, regions: list[Place]) -> list[StateRun]:  # type: ignore[no-untyped-def]
-    """``runs`` with an ``at`` run on a floor container before objects born held next to one."""
+    """``runs`` with an ``at`` run on a floor container before objects born held next to one
+    (held from their first frame, or after a flicker of under ``BIRTH_FLICKER`` frames: the
+    fusion's first estimate of an object seen in a hand may land on a surface)."""
     floor = [p for p in regions if p.z < FLOOR_Z]
     out: list[StateRun] = []
+    born = -1
     for i, r in enumerate(runs):
-        first = i == 0 or runs[i - 1].entity != r.entity
-        if first and floor and r.relation == "held" and r.start > 0:
-            row = np.flatnonzero((res.entity == r.entity) & (res.frame == r.start))
-            place = _nearest_place(res.position[row[0], :2], floor) if len(row) else None
-            if place is not None:
-                out.append(StateRun(r.entity, "at", place, 0, r.start))
+        if i == 0 or runs[i - 1].entity != r.entity:
+            born = r.start
+            held = next((h for h in runs[i:] if h.entity == r.entity and h.relation == "held"), None)
+            if floor and born > 0 and held is not None and held.start - born < BIRTH_FLICKER:
+                rows = np.flatnonzero((res.entity == r.entity) & (res.frame >= held.start)
+                                      & (res.frame < held.start + HAND_FRAMES))
+                place = _nearest_place(res.position[rows, :2].mean(axis=0), floor, ORIGIN_REACH) if len(rows) else None
+                if place is not None:
+                    out.append(StateRun(r.entity, "at", place, 0, born))
         out.append(r)
+    return out
+
+
+def _holders_from_runs(entity: np.ndarray, frame: np.ndarray, holder: np.ndarray, runs: list[StateRun]) -> np.ndarray:
+    """(R,) holder column (0 free, j+1 held by agent j) rewritten from the corrected runs, so
+    the answer step sees the same held/free states as the events."""
+    out = holder.copy()
+    for r in runs:
+        sel = (entity == r.entity) & (frame >= r.start) & (frame < r.end)
+        out[sel] = int(r.value[5:]) + 1 if r.relation == "held" else 0
     return out
 
 
@@ -308,6 +326,7 @@ def parse_from_fusion(scene, config: FusionConfig | None = None, reid: bool = RE
     runs = unseen_origins(runs, res, regions)
     runs = [r for r in runs if names[r.entity]]
     runs = [r for r in runs if r.relation == "at" or agent_names[int(r.value[5:])]]
+    holder = _holders_from_runs(res.entity, res.frame, res.holder, runs)
     obj_names = tuple(n for n in names if n)
     index = {n: i for i, n in enumerate(obj_names)}
     runs = [replace(r, entity=index[names[r.entity]]) for r in runs]
@@ -318,7 +337,7 @@ def parse_from_fusion(scene, config: FusionConfig | None = None, reid: bool = RE
                          tuple(r.name for r in scene.world.rooms), specs)  # fmt: skip
     log.info("%s: fusion %d objects, %d agents", scene.name, len(obj_names), len(ag_keep))
     return Parse(
-        frame=res.frame[keep], entity=res.entity[keep], position=res.position[keep], holder=res.holder[keep],
+        frame=res.frame[keep], entity=res.entity[keep], position=res.position[keep], holder=holder[keep],
         agent_frame=res.agent_frame, agent=res.agent, agent_position=res.agent_position,
         names=names, agent_names=agent_names, attrs={n: votes[int(n[1:])] for n in obj_names},
         extraction=extract_events(parsed, noop_frames=NOOP_FRAMES), source="fusion", assigned=res.assigned,
