@@ -9,12 +9,15 @@ falls inside its 640x480 image, misses 5 % at random, with box jitter of 3 % of 
 height (detector noise grows with box size) and colour
 probabilities 0.85 for the true colour. The proposals of each frame are stacked over
 views (:func:`kb.fusion.batch.stack_views`) before timing; only
-:meth:`kb.fusion.joint.JointFusion.step_batch` is timed, after one warm-up frame (which
-loads scipy.optimize).
+:meth:`kb.fusion.joint.JointFusion.step_batch` is timed, after one warm-up frame and after
+loading the solvers scipy imports lazily on first use (``scipy.optimize``,
+``scipy.sparse.csgraph``: about 0.1 s, once per process, which the warm-up frame does not
+always trigger and which used to land inside the timed loop of the short runs).
 """
 
 from __future__ import annotations
 
+import importlib
 import logging
 import resource
 import time
@@ -152,6 +155,8 @@ def run_fusion_bench(
     JointFusion(cams, FusionConfig(object_z=TABLE_Z), n_attr=1).step_batch(
         0, *batches[0]
     )  # warm-up
+    importlib.import_module("scipy.optimize")  # loaded lazily at the first assignment solve
+    importlib.import_module("scipy.sparse.csgraph")
     fusion = JointFusion(cams, FusionConfig(object_z=TABLE_Z), n_attr=1)
     start, cpu_start = time.perf_counter(), time.process_time()
     for t, (objects, agents) in enumerate(batches):

@@ -185,8 +185,8 @@ def _decomposed(cost: np.ndarray, missed: np.ndarray, new: np.ndarray) -> Assign
     return Assignment(
         pairs=_pairs(rows, cols),
         cost=float(total),
-        unmatched_entities=np.flatnonzero(~matched_e),
-        unmatched_proposals=np.flatnonzero(~matched_p),
+        unmatched_entities=(~matched_e).nonzero()[0],
+        unmatched_proposals=(~matched_p).nonzero()[0],
     )
 
 
@@ -210,8 +210,8 @@ def _collect(rows: np.ndarray, cols: np.ndarray, padded: np.ndarray, n: int, m: 
     return Assignment(
         pairs=_pairs(rows[:n][real], ent_cols[real]),
         cost=float(padded[rows, cols].sum()),
-        unmatched_entities=np.flatnonzero(~real),
-        unmatched_proposals=np.flatnonzero(cols[n:] < m),
+        unmatched_entities=(~real).nonzero()[0],
+        unmatched_proposals=(cols[n:] < m).nonzero()[0],
     )
 
 
@@ -263,25 +263,25 @@ def resolve_views(
     take = np.minimum.reduce(reduced, axis=0) < new_cost  # the value at ``best``
     counts = np.bincount(view[take] * n + best[take], minlength=1)
     if not np.count_nonzero(counts > 1):
-        cols = np.flatnonzero(take)
-        return _pairs(best[cols], cols), np.flatnonzero(~take)
-    bad_views = np.unique(np.flatnonzero(counts > 1) // n)
+        cols = take.nonzero()[0]
+        return _pairs(best[cols], cols), (~take).nonzero()[0]
     is_bad = np.zeros(int(view.max()) + 1, dtype=bool)
-    is_bad[bad_views] = True
-    cols = np.flatnonzero(take & ~is_bad[view])
+    is_bad[(counts > 1).nonzero()[0] // n] = True
+    bad_views = is_bad.nonzero()[0]  # sorted, distinct
+    cols = (take & ~is_bad[view]).nonzero()[0]
     fast_pairs = _pairs(best[cols], cols)
     slow_pairs = _view_pairs(cost, view, missed_cost, new_cost, frame, bad_views)
     pairs = np.concatenate([fast_pairs, slow_pairs])
     matched = np.zeros(m, dtype=bool)
     matched[pairs[:, 1]] = True
-    return pairs, np.flatnonzero(~matched)
+    return pairs, (~matched).nonzero()[0]
 
 
 def _view_pairs(cost, view, missed_cost, new_cost, frame, views) -> np.ndarray:  # type: ignore[no-untyped-def]
     """(K, 2) optimal pairs of the listed views, solved one by one (split into components)."""
     pairs = [np.zeros((0, 2), dtype=np.int64)]
     for v in views.tolist():
-        cols = np.flatnonzero(view == v)
+        cols = (view == v).nonzero()[0]
         local = _components(cost[:, cols], missed_cost[:, v], new_cost[cols], v, frame)
         pairs.append(_pairs(local[:, 0], cols[local[:, 1]]))
     return np.concatenate(pairs)
@@ -292,7 +292,7 @@ def _per_view(cost, view, missed_cost, new_cost, frame, views) -> tuple[np.ndarr
     out = _view_pairs(cost, view, missed_cost, new_cost, frame, views)
     matched = np.zeros(cost.shape[1], dtype=bool)
     matched[out[:, 1]] = True
-    return out, np.flatnonzero(~matched & np.isin(view, views))
+    return out, (~matched & np.isin(view, views)).nonzero()[0]
 
 
 def _components(
@@ -317,7 +317,7 @@ def _components(
     _, label = sp.sparse.csgraph.connected_components(graph, directed=False)
     out = [np.zeros((0, 2), dtype=np.int64)]
     for comp in np.unique(label[rows]).tolist():
-        r, c = np.flatnonzero(label[:n] == comp), np.flatnonzero(label[n:] == comp)
+        r, c = (label[:n] == comp).nonzero()[0], (label[n:] == comp).nonzero()[0]
         sub = np.where(compete[np.ix_(r, c)], cost[np.ix_(r, c)], np.inf)
         res = resolve_identities(sub, missed[r], new[c], view=view, frame=frame)
         out.append(np.column_stack([r[res.pairs[:, 0]], c[res.pairs[:, 1]]]))

@@ -184,7 +184,7 @@ class CameraRig:
         s = np.where(inside, s, np.inf)
         first = s.argmin(axis=0)
         s_first = s[first, np.arange(len(c))]
-        on = np.flatnonzero(np.isfinite(s_first))
+        on = np.isfinite(s_first).nonzero()[0]
         world[on] = c[on] + s_first[on, None] * d[on]
         return world
 

@@ -293,7 +293,7 @@ def object_cost(x: CostInputs, cfg: FusionConfig) -> ObjectCost:
     cost = _option_cost(cfg, d_free, trans_free, forbid_free, shared, dense)
     state = np.zeros(cost.shape, dtype=np.int64)
     # the held option is forbidden wherever no agent is within reach: only those columns
-    near_cols = np.flatnonzero(near)
+    near_cols = near.nonzero()[0]
     if len(near_cols):
         d_held = _finite(sp.spatial.distance.cdist(expected, world_held[near_cols]))
         forbid_held = d_held > tolerance[near_cols][None, :] + cfg.reach
