@@ -6,6 +6,7 @@ Usage (from the source tree)::
     python bench/bench_detect.py --view cam0.avi # any video or image folder, e.g. rendered frames
     python bench/bench_detect.py --sim           # speed on rendered simulator frames
     python bench/bench_detect.py --quality       # precision / recall / attributes on the test scenes
+    python bench/bench_detect.py --quality --seeds 600-607   # ... on other scenes (fresh evaluation set)
 
 Prints one JSON object; results are recorded in docs/performance.md.
 """
@@ -14,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 import time
 from pathlib import Path
@@ -51,20 +53,30 @@ def sim_frames(count: int) -> list[np.ndarray]:
     return [renderer.frame(f) for f in range(0, 5 * count, 5)]
 
 
-def quality(scenes: int, step: int) -> dict:
-    """Detector figures on the dataset scenes of seed 0 (script seeds 0..scenes-1), both backgrounds."""
+def quality(scenes: list[int], step: int) -> dict:
+    """Detector figures on random scripts ``scenes`` (default 0-7: the dataset scenes of seed 0), both backgrounds."""
     from perception.detect.simeval import evaluate_scene
     from perception.sim.api import build_scene
     from perception.sim.randomscript import random_script
 
     out = {}
-    built = [build_scene(random_script(i, frames=2272, name=f"scene_{i:02d}"), seed=i) for i in range(scenes)]
+    built = [build_scene(random_script(i, frames=2272, name=f"scene_{i:02d}"), seed=i) for i in scenes]
     for mode in ("plate", "median"):
         result = None
         for scene in built:
             result = evaluate_scene(scene, step=step, result=result, plate=mode == "plate")
         out[mode] = result.as_dict()
     return {"scenes": scenes, "step": step, "views": 4, **out}
+
+
+def seed_list(text: str | None, count: int) -> list[int]:
+    """``"600-607"`` or ``"1,5,9"`` -> seeds; None -> ``range(count)``."""
+    if not text:
+        return list(range(count))
+    if "-" in text:
+        lo, hi = text.split("-")
+        return list(range(int(lo), int(hi) + 1))
+    return [int(v) for v in text.split(",")]
 
 
 def main() -> None:
@@ -79,11 +91,13 @@ def main() -> None:
     parser.add_argument("--sim", action="store_true", help="time on rendered simulator frames")
     parser.add_argument("--quality", action="store_true", help="measure against the simulator ground truth")
     parser.add_argument("--scenes", type=int, default=8)
+    parser.add_argument("--seeds", help="script seeds for --quality, e.g. 600-607 (default: 0..scenes-1)")
+    parser.add_argument("--repeat", type=int, default=1, help="timing runs (the median is printed)")
     parser.add_argument("--step", type=int, default=20)
     args = parser.parse_args()
     cv2.setNumThreads(args.threads)
     if args.quality:
-        print(json.dumps(quality(args.scenes, args.step), sort_keys=True))
+        print(json.dumps(quality(seed_list(args.seeds, args.scenes), args.step), sort_keys=True))
         return
 
     from perception.detect import BackgroundModel, BuiltinDetector
@@ -102,10 +116,13 @@ def main() -> None:
         source, read_s = str(args.view), time.perf_counter() - start
     step = max(1, len(frames) // 25)
     detector = BuiltinDetector(BackgroundModel.from_frames(frames[::step]))
-    timing = time_detector(detector, frames, read_s=read_s)
-    print(
-        json.dumps({"source": source, "threads": args.threads, **timing.as_dict()}, sort_keys=True)
-    )
+    load_before = os.getloadavg()[0]
+    runs = [time_detector(detector, frames, read_s=read_s) for _ in range(args.repeat)]
+    timing = sorted(runs, key=lambda t: t.detect_s)[len(runs) // 2]  # the median run by wall time
+    out = {"source": source, "threads": args.threads, "repeat": args.repeat, **timing.as_dict(),
+           "wall_fps_runs": [round(t.fps, 1) for t in runs], "cpu_fps_runs": [round(t.cpu_fps, 1) for t in runs],
+           "load_before": load_before, "load_after": os.getloadavg()[0]}
+    print(json.dumps(out, sort_keys=True))
 
 
 if __name__ == "__main__":

@@ -20,6 +20,7 @@ were set is in ``docs/perception.md``.
 from __future__ import annotations
 
 import logging
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import cv2
@@ -185,6 +186,8 @@ class BuiltinDetector:
         x0, y0 = max(0, roi[0] - k), max(0, roi[1] - k)
         x1, y1 = min(mask.shape[1], roi[0] + roi[2] + k), min(mask.shape[0], roi[1] + roi[3] + k)
         part, hand = mask[y0:y1, x0:x1], hands[y0:y1, x0:x1]
+        if not cv2.countNonZero(part):
+            return []
         added = cv2.morphologyEx(part, cv2.MORPH_CLOSE, self._bridge_kernel) & hand
         if not cv2.countNonZero(added):
             return []
@@ -205,23 +208,27 @@ class BuiltinDetector:
             if p.open_specks:
                 mask = cv2.morphologyEx(mask, cv2.MORPH_OPEN, _SPECK)  # sensor-noise specks, 1 px outlines
             contours, _ = cv2.findContours(mask, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
-            jobs = [(c, None) for c in contours]
+            self._add_candidates(found, image, hsv, mask, contours, name, None)
             if hands is not None:
-                jobs += [(c, hands) for c in self._bridged(mask, hands, hand_box)]
-            for contour, hand in jobs:
-                if len(contour) < 3:
-                    continue  # a point or a thin line (fails the fill test of _describe_cup anyway)
-                x, y, w, h = cv2.boundingRect(contour)
-                if not (p.cup_area[0] <= w * h and p.cup_aspect[0] <= h / w <= p.cup_aspect[1]):
-                    continue
-                candidate = self._describe_cup(image, hsv, mask, contour, (x, y, w, h), name, hand)
-                if candidate is not None:
-                    found.append(candidate)
+                self._add_candidates(found, image, hsv, mask, self._bridged(mask, hands, hand_box), name, hands)
         if not found:
             return []
         boxes = np.array([[c.box[0], c.box[1], c.box[0] + c.box[2], c.box[1] + c.box[3]] for c in found], np.float32)
         keep = nms(boxes, np.array([c.score for c in found], np.float32), p.cup_nms_iou)
         return _drop_contained([found[i] for i in keep], p.contain)
+
+    def _add_candidates(self, found: list[_Candidate], image: np.ndarray, hsv: np.ndarray, mask: np.ndarray,
+                        contours: Sequence[np.ndarray], name: str, hands: np.ndarray | None) -> None:
+        """Append the cups among ``contours`` of colour ``name`` (box size and shape first: cheap)."""
+        p = self.params
+        lo, hi = p.cup_aspect
+        for contour in contours:
+            x, y, w, h = cv2.boundingRect(contour)
+            if w * h < p.cup_area[0] or not lo * w <= h <= hi * w:
+                continue
+            candidate = self._describe_cup(image, hsv, mask, contour, (x, y, w, h), name, hands)
+            if candidate is not None:
+                found.append(candidate)
 
     def _describe_cup(self, image: np.ndarray, hsv: np.ndarray, mask: np.ndarray, contour: np.ndarray,
                       box: tuple[int, int, int, int], name: str, hands: np.ndarray | None = None) -> _Candidate | None:
