@@ -46,6 +46,32 @@ def _scenes_from_dir(root: Path):  # type: ignore[no-untyped-def]
         yield build_scene(d / "script.yaml", seed=int(meta["seed"]), views=views)
 
 
+def _drawer(root: Path, per_kind: int):  # type: ignore[no-untyped-def]
+    """on_answer callback: PNGs of the first ``per_kind`` queries of each kind (and
+    correctness), named KIND_ok|wrong_SCENE_N.png."""
+    import cv2
+
+    from perception.fileio import atomic_write_bytes
+    from queries.exp2_draw import draw_query
+
+    root.mkdir(parents=True, exist_ok=True)
+    count: dict[tuple[str, bool], int] = {}
+
+    def on_answer(scene, outcome, answer, true_box) -> None:  # type: ignore[no-untyped-def]
+        key = (outcome.kind, outcome.correct)
+        if count.get(key, 0) >= per_kind:
+            return
+        count[key] = count.get(key, 0) + 1
+        q = outcome.query if len(outcome.query) == 7 else None
+        if q is None:
+            return
+        _, png = cv2.imencode(".png", draw_query(scene, q, answer, true_box))
+        name = f"{outcome.kind}_{'ok' if outcome.correct else 'wrong'}_{scene.name}_{count[key]}.png"
+        atomic_write_bytes(root / name, png.tobytes())
+
+    return on_answer
+
+
 @click.command("exp2")
 @click.option("--dataset", type=click.Path(exists=True, file_okay=False), help="Multi-view dataset directory.")
 @click.option("--single-dataset", type=click.Path(exists=True, file_okay=False),
@@ -60,11 +86,14 @@ def _scenes_from_dir(root: Path):  # type: ignore[no-untyped-def]
 @click.option("--failures", type=click.Path(dir_okay=False), help="JSON list of the wrong answers.")
 @click.option("--single-scenes", type=int, default=6, show_default=True,
               help="Single-view paper scripts built from --seed (5: without fig5_milk_seen, as before).")
+@click.option("--draw", "draw_dir", type=click.Path(file_okay=False),
+              help="Directory for pictures of the first --draw-n belief queries of each kind.")
+@click.option("--draw-n", type=int, default=2, show_default=True)
 @click.option("--sampling", type=click.Choice(["sally-anne", "all"]), default="sally-anne", show_default=True,
               help="sally-anne: belief queries about moved objects, spread over beliefs, a fifth helping "
                    "overall; all: the earlier sampling (any object, a fifth helping per scene).")
 def bench_exp2(dataset, single_dataset, seed, scenes, frames, n_multi, n_single, truth, json_out, failures,
-               single_scenes, sampling):  # type: ignore[no-untyped-def]
+               single_scenes, draw_dir, draw_n, sampling):  # type: ignore[no-untyped-def]
     """Experiment 2: multi-view and single-view belief and helping queries.
 
     \b
@@ -77,7 +106,8 @@ def bench_exp2(dataset, single_dataset, seed, scenes, frames, n_multi, n_single,
              else iter_scenes(DatasetSpec(scenes=scenes, views=4, seed=seed, frames=frames)))  # fmt: skip
     single = (_scenes_from_dir(Path(single_dataset)) if single_dataset
               else iter_scenes(DatasetSpec(scenes=single_scenes, views=1, seed=seed, frames=2506, single_view=True)))
-    summary, rows = run_exp2(multi, single, seed, truth, n_multi, n_single, sampling)
+    on_answer = _drawer(Path(draw_dir), draw_n) if draw_dir else None
+    summary, rows = run_exp2(multi, single, seed, truth, n_multi, n_single, sampling, on_answer)
     summary["sampling"] = sampling
     summary["source"] = "ground-truth tracks (upper bound)" if truth else "detections -> fusion -> events -> rules"
     click.echo(json.dumps(summary, indent=2, sort_keys=True))

@@ -123,7 +123,8 @@ def _judge(ans, place: str, boxes: list[tuple[int, tuple]]) -> bool:  # type: ig
     return ans.box is not None and any(k == ans.view and iou(ans.box, b) > 0.5 for k, b in boxes)
 
 
-def _belief_outcomes(scene, qa: BoxQA, picks: list[tuple], kind_of: Callable) -> list[Outcome]:  # type: ignore[no-untyped-def]
+def _belief_outcomes(scene, qa: BoxQA, picks: list[tuple], kind_of: Callable,  # type: ignore[no-untyped-def]
+                     on_answer: Callable | None = None) -> list[Outcome]:
     w = scene.world
     boxes_q = [tuple(float(x) for x in scene.truths[k_o].obj_box[t_o, o]) for o, _, k_o, t_o, *_ in picks]
     boxes_h = [tuple(float(x) for x in scene.truths[k_h].agent_box[t_h, a]) for o, a, _, _, k_h, t_h, *_ in picks]
@@ -143,6 +144,8 @@ def _belief_outcomes(scene, qa: BoxQA, picks: list[tuple], kind_of: Callable) ->
                    f"located {lo}={truth.obj(lo)} {la}={truth.agent(la)}; answered {ans.obj}={truth.obj(ans.obj)}")
         out.append(Outcome(scene.name, kind_of(false), q, exp, f"view {ans.view} box {ans.box}: {ans.why}",
                            ok, rnd, why))  # fmt: skip
+        if on_answer is not None:
+            on_answer(scene, out[-1], ans, boxes[0] if boxes else None)
     return out
 
 
@@ -182,7 +185,7 @@ def _split(n: int, k: int) -> list[int]:
 
 
 def score_multi_view(scenes, n_queries: int, seed: int, truth: bool = False,  # type: ignore[no-untyped-def]
-                     sampling: str = "sally-anne") -> list[Outcome]:
+                     sampling: str = "sally-anne", on_answer: Callable | None = None) -> list[Outcome]:
     """Multi-view queries spread evenly over the scenes."""
     scenes = list(scenes)
     out: list[Outcome] = []
@@ -191,7 +194,7 @@ def score_multi_view(scenes, n_queries: int, seed: int, truth: bool = False,  # 
         views = list(range(len(scene.world.cameras)))
         picks = _stratified(_belief_candidates(scene, rng, views, 4000, False, sampling), n, sampling != "all")
         qa = _qa(scene, truth)
-        out += _belief_outcomes(scene, qa, picks, lambda f: "multi_view")
+        out += _belief_outcomes(scene, qa, picks, lambda f: "multi_view", on_answer)
     return out
 
 
@@ -283,7 +286,7 @@ def _helping_outcomes(scene, qa: BoxQA, picks) -> list[Outcome]:  # type: ignore
 
 
 def score_single_view(scenes, n_queries: int, seed: int, truth: bool = False,  # type: ignore[no-untyped-def]
-                      sampling: str = "sally-anne") -> list[Outcome]:
+                      sampling: str = "sally-anne", on_answer: Callable | None = None) -> list[Outcome]:
     """Single-view helping (a fifth of the queries, spread over the scenes that have a reach
     to ask about) and belief queries (the rest, spread over every scene; half false beliefs
     where available). ``sampling="all"``: the harness before 2026-12-13 (a fifth helping per
@@ -309,7 +312,7 @@ def score_single_view(scenes, n_queries: int, seed: int, truth: bool = False,  #
     for scene, c, h, n in zip(scenes, cands, helping, n_belief, strict=True):
         picks = _stratified(iter(c), n, sampling != "all")
         qa = _qa(scene, truth)
-        out += _belief_outcomes(scene, qa, picks, lambda f: "false_belief" if f else "true_belief")
+        out += _belief_outcomes(scene, qa, picks, lambda f: "false_belief" if f else "true_belief", on_answer)
         out += _helping_outcomes(scene, qa, h)
     return out
 
@@ -353,9 +356,11 @@ def summarise(multi: list[Outcome], single: list[Outcome]) -> dict:
 
 
 def run_exp2(multi_scenes, single_scenes, seed: int, truth: bool = False, n_multi: int = 200,  # type: ignore[no-untyped-def]
-             n_single: int = 100, sampling: str = "sally-anne") -> tuple[dict, list[Outcome]]:
+             n_single: int = 100, sampling: str = "sally-anne",
+             on_answer: Callable | None = None) -> tuple[dict, list[Outcome]]:
     """Score both parts; returns the summary and every outcome (``sampling``: see
-    :func:`score_single_view`)."""
-    multi = score_multi_view(multi_scenes, n_multi, seed, truth, sampling) if n_multi else []
-    single = score_single_view(single_scenes, n_single, seed, truth, sampling) if n_single else []
+    :func:`score_single_view`; ``on_answer(scene, outcome, answer, true_box)`` is called
+    after each belief query, e.g. to draw it)."""
+    multi = score_multi_view(multi_scenes, n_multi, seed, truth, sampling, on_answer) if n_multi else []
+    single = score_single_view(single_scenes, n_single, seed, truth, sampling, on_answer) if n_single else []
     return summarise(multi, single), multi + single

@@ -136,3 +136,12 @@ def test_a_lookalike_still_live_after_the_birth_is_no_predecessor() -> None:
     parse = Parse(frame, entity, pos, np.zeros(len(x), dtype=np.int64), frame[:0], entity[:0], pos[:0],
                   ("o0", "o1"), (), {"o0": white, "o1": white}, None, "test")
     assert BoxQA._predecessor(SimpleNamespace(parse=parse), "o1") is None
+
+
+def test_drawer_writes_one_picture_per_kind_and_outcome(sally, tmp_path) -> None:
+    from queries.cli_exp2 import _drawer
+
+    run_exp2([], [sally], seed=0, truth=True, n_multi=0, n_single=4, sampling="all", on_answer=_drawer(tmp_path, 1))
+    pngs = sorted(p.name for p in tmp_path.glob("*.png"))
+    assert pngs and all(p.split("_")[0] in ("true", "false") for p in pngs)
+    assert len(pngs) == len({tuple(p.split("_")[:3]) for p in pngs})  # one per (kind, outcome)
