@@ -226,6 +226,10 @@ class BuiltinDetector:
             x, y, w, h = cv2.boundingRect(contour)
             if w * h < p.cup_area[0] or not lo * w <= h <= hi * w:
                 continue
+            # the filled contour has at most area + perimeter + 4 pixels: too few fails the fill test
+            most = cv2.contourArea(contour) + cv2.arcLength(contour, True) + 4.0
+            if most < p.seed_area or most < p.seed_fill * w * h:
+                continue
             candidate = self._describe_cup(image, hsv, mask, contour, (x, y, w, h), name, hands)
             if candidate is not None:
                 found.append(candidate)

@@ -47,9 +47,13 @@ def material_features(hsv_roi: np.ndarray, mask: np.ndarray) -> np.ndarray:
     the box), taper: mask width in the top third over the bottom third / 2
     (paper cups widen upwards)].
     """
-    inside = mask > 0
-    if not inside.any():
+    bx, by, bw, bh = cv2.boundingRect(mask)
+    if bw == 0:
         return np.zeros(N_FEATURES, np.float32)
+    # the mask's box and a 1 px margin: the 3 x 3 blur of every mask pixel sees the same neighbours
+    x0, y0 = max(0, bx - 1), max(0, by - 1)
+    hsv_roi, mask = hsv_roi[y0:by + bh + 1, x0:bx + bw + 1], mask[y0:by + bh + 1, x0:bx + bw + 1]
+    inside = mask > 0
     v = hsv_roi[:, :, 2].astype(np.float32)
     smooth = cv2.blur(v, (3, 3))
     sat = hsv_roi[:, :, 1][inside].astype(np.float32)
