@@ -119,6 +119,12 @@ class FusionConfig:
         Frames a free object must have been missing before a proposal elsewhere may re-identify it.
     reid_penalty : float
         Extra energy of re-identifying a free missing object (held ones are preferred).
+    view_spread : float
+        When an object's matched positions from several views spread more than this (metres)
+        around their mean, it keeps the one nearest its previous position (0: always the mean).
+    merge_apart : bool
+        Two objects each given a detection of the same view in a frame are two objects: their
+        count of close frames restarts (look-alikes standing side by side are not merged).
     merge_held : bool
         Two young look-alike entities held by the same agent for ``merge_after`` frames are one.
     sticky_holder : bool
@@ -154,10 +160,12 @@ class FusionConfig:
     agent_appearance_gate: float = 0.7
     reid: bool = True
     reid_metres: float = 2.0
-    reid_after: int = 30
+    reid_after: int = 5
     reid_penalty: float = 1.0
     sticky_holder: bool = True
     merge_held: bool = True
+    merge_apart: bool = True
+    view_spread: float = 0.15
 
 
 def fit_transition_probabilities(sequences: Iterable[np.ndarray], alpha: float = 1.0) -> np.ndarray:

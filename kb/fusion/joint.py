@@ -126,6 +126,7 @@ class JointFusion:
         self._agent_rows: list[tuple[int, np.ndarray, np.ndarray]] = []
         self._assigned: list[np.ndarray] = []
         self._close: dict[tuple[int, int], int] = {}  # object pairs close in consecutive frames
+        self._views_now: tuple[np.ndarray, np.ndarray] = (np.zeros(0, np.int64), np.zeros(0, np.int64))
 
     def step(self, frame: int, views: Sequence[ViewProposals]) -> None:
         """Fuse the proposals of all views at ``frame``."""
@@ -190,6 +191,8 @@ class JointFusion:
                 s_pair[:, None] > 0, world_held[pairs[:, 1]], pos[: len(pairs)]
             )
             self._states(pairs[:, 0], s_pair)
+        if not kind:
+            self._views_now = (ids, batch.view[props])
         return self._update(ents, ids, pos, batch.feature[props])
 
     def _sticky(self, ent: np.ndarray, s_pair: np.ndarray, hand: np.ndarray) -> np.ndarray:
@@ -327,7 +330,10 @@ class JointFusion:
         seen = count > 0
         total = np.zeros((len(ents), 3))
         np.add.at(total, ids, pos)
-        ents.pos[seen] = total[seen] / count[seen, None]
+        mean = total / np.maximum(count, 1.0)[:, None]
+        if ents is self.objects and self.cfg.view_spread > 0 and len(ids):
+            mean = self._consistent(ids, pos, mean)
+        ents.pos[seen] = mean[seen]
         if ents.feat is not None and ents.feat.shape[1] and len(ids):
             pooled = np.zeros_like(ents.feat)
             np.add.at(pooled, ids, feat)
@@ -336,6 +342,25 @@ class JointFusion:
         ents.hits += seen
         ents.prune(self.cfg.confirm_hits)
         return seen
+
+    def _consistent(self, ids: np.ndarray, pos: np.ndarray, mean: np.ndarray) -> np.ndarray:
+        """(N, 3) new object positions: the mean over views, unless the views disagree.
+
+        When an object's matched positions spread more than ``view_spread`` (metres,
+        horizontally) around their mean, two views gave it detections of two different objects
+        (look-alikes side by side); their mean would sit between the two, where next frame
+        either view's detections fit it as well. The position nearest its previous one is kept.
+        """
+        spread = np.zeros(len(mean))
+        np.maximum.at(spread, ids, np.linalg.norm(pos[:, :2] - mean[ids, :2], axis=1))
+        bad = spread > self.cfg.view_spread
+        if not bad.any():
+            return mean
+        d = np.linalg.norm(pos[:, :2] - self.objects.pos[ids, :2], axis=1)
+        for e in np.flatnonzero(bad).tolist():
+            rows = np.flatnonzero(ids == e)
+            mean[e] = pos[rows[np.argmin(d[rows])]]
+        return mean
 
     def _carry(self, seen: np.ndarray) -> None:
         """Held objects not seen this frame travel with their holder."""
@@ -368,7 +393,9 @@ class JointFusion:
         if self.cfg.merge_held:  # two entities in one hand
             near |= (h[:, None] > 0) & (h[:, None] == h[None, :])
         i, j = np.nonzero(np.triu(near, k=1))
-        close = {(a, b): self._close.get((a, b), 0) + 1 for a, b in zip(live[i].tolist(), live[j].tolist(), strict=True)}
+        pairs = zip(live[i].tolist(), live[j].tolist(), strict=True)
+        both = self._seen_together() if self.cfg.merge_apart else set()
+        close = {(a, b): self._close.get((a, b), 0) + 1 for a, b in pairs if (a, b) not in both}
         self._close = close
         for (a, b), n in close.items():
             young = objs.hits[b] <= self.cfg.merge_after + self.cfg.confirm_hits + 20
@@ -377,6 +404,15 @@ class JointFusion:
                 objs.alias[b] = a
                 objs.hits[a] += objs.hits[b]
                 log.debug("object %d merged into %d", b, a)
+
+    def _seen_together(self) -> set[tuple[int, int]]:
+        """Object pairs (a < b) each given a detection of the same view this frame: two objects."""
+        ids, views = self._views_now
+        out: set[tuple[int, int]] = set()
+        for v in np.unique(views).tolist():
+            e = np.unique(ids[views == v]).tolist()
+            out.update((a, b) for k, a in enumerate(e) for b in e[k + 1 :])
+        return out
 
     def _looks_alike(self, a: int, b: int) -> bool:
         """Whether objects ``a`` and ``b`` pass the appearance gate (True without features)."""

@@ -115,3 +115,24 @@ def test_two_young_look_alikes_in_one_hand_merge_but_different_looks_do_not() ->
         f._merge()
     assert f.objects.alive.tolist() == [True, False, True]
     assert f._roots().tolist() == [0, 0, 2]
+
+
+def test_views_that_disagree_keep_the_position_nearest_the_last() -> None:
+    f = _fusion()
+    f.objects.add(np.array([[1.0, 0.5, 0.75], [1.5, 0.5, 0.75]]), np.stack([RED, RED]), np.zeros((2, 0), np.int64))
+    ids = np.array([0, 0, 1, 1])
+    pos = np.array([[1.02, 0.5, 0.75], [1.5, 0.5, 0.75], [1.5, 0.5, 0.75], [1.52, 0.5, 0.75]])
+    mean = np.array([pos[:2].mean(0), pos[2:].mean(0)])
+    out = f._consistent(ids, pos, mean.copy())
+    assert out[0].tolist() == [1.02, 0.5, 0.75]  # view 2 saw the twin: not the midpoint 1.26
+    assert np.allclose(out[1], [1.51, 0.5, 0.75])  # views agree: the mean
+
+
+def test_two_objects_detected_in_one_view_are_never_merged() -> None:
+    f = _fusion()
+    f.objects.add(np.array([[1.0, 0.5, 0.75], [1.05, 0.5, 0.75]]), np.stack([RED, RED]), np.zeros((2, 0), np.int64))
+    f.objects.hits[:] = [500, 5]
+    f._views_now = (np.array([0, 1]), np.array([0, 0]))  # both detected in view 0 this frame
+    for _ in range(3 * f.cfg.merge_after):
+        f._merge()
+    assert f.objects.alive.tolist() == [True, True]
