@@ -198,6 +198,10 @@ def _read_inputs(pipe: Pipeline, opt: RunOptions, n_views: int) -> None:
         pipe.cups, pipe.poses = read_records(opt.detections, n_views)
         pipe.sync = f"{len(pipe.cups)} steps read from {opt.detections}"
     elif opt.view_files:
+        if opt.sync != "index" or opt.strict:
+            note = "detection files are synchronised by their frame numbers; --sync/--strict ignored"
+            log.warning(note)
+            pipe.notes.append(note)
         pipe.cups, pipe.poses = read_detection_files(opt.view_files, n_views, pipe.notes)
         pipe.sync = f"{len(pipe.cups)} steps (frame indices) read from detection files of {n_views} views"
     else:
