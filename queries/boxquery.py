@@ -179,7 +179,7 @@ class BoxQA:
         d = np.where(like, np.linalg.norm(pos - centre, axis=1), np.inf)
         i = int(d.argmin())
         own = self._own_box(int(ent[i]), frame)
-        return (*(own or self._draw(pos[i], frame)), self.parse.names[ent[i]])
+        return (*(own or self._draw(pos[i], frame, self.parse.names[ent[i]])), self.parse.names[ent[i]])
 
     def _own_box(self, entity: int, frame: int) -> tuple[int, tuple] | None:
         """(view, box) of the detection the fusion assigned to ``entity`` at ``frame`` (the
@@ -196,19 +196,32 @@ class BoxQA:
                 best = (view, box)
         return best
 
-    def _draw(self, pos: np.ndarray, frame: int) -> tuple[int, tuple | None]:
+    def _shape(self, obj: str | None) -> tuple[float, float]:
+        """(height m, width / height) of a box drawn for ``obj``: its voted detector class's
+        size in the simulator's object kinds (a cup's when unknown), heights 20 % up."""
+        from perception.sim.world import KINDS
+
+        label = self.parse.attrs.get(obj or "", {}).get("kind")
+        for kind, (_, radius, height, name) in KINDS.items():
+            if label in (kind, name):  # truth parse: kind; fusion parse: detector label
+                return 1.2 * height, 2 * radius / height
+        return CUP_HEIGHT, 0.8
+
+    def _draw(self, pos: np.ndarray, frame: int, obj: str | None = None) -> tuple[int, tuple | None]:
         """A view that sees ``pos`` and a box there. Views where a detected box has its bottom
         centre within ``SNAP_PX`` of the projection come first (the object is seen there) and
-        give that box; otherwise a box drawn from the projection. Ties: nearest camera."""
+        give that box; otherwise a box drawn from the projection (``obj``'s size, see
+        :meth:`_shape`). Ties: nearest camera."""
         best = None
+        height, ratio = self._shape(obj)
         for k, cam in enumerate(self.world.cameras):
-            pts = np.array([pos, pos + [0, 0, CUP_HEIGHT]])
+            pts = np.array([pos, pos + [0, 0, height]])
             uv, ok = self._project(k, pts)
             if not ok[0]:
                 continue
             depth = float(np.linalg.norm(pos + cam.R.T @ cam.t))
             h = max(float(uv[0, 1] - uv[1, 1]), 4.0)
-            box = (float(uv[0, 0] - 0.4 * h), float(uv[0, 1] - h), 0.8 * h, h)
+            box = (float(uv[0, 0] - ratio * h / 2), float(uv[0, 1] - h), ratio * h, h)
             snapped = self._snap(k, frame, uv[0])
             rank = (snapped is None, depth)
             if best is None or rank < best[0]:
@@ -349,5 +362,5 @@ class BoxQA:
         if give not in names:
             return BoxAnswer(-1, None, None, give, agent, f"give {give}: not live at {t_q}")
         i = names.index(give)
-        view_a, box = self._own_box(int(ent[i]), t_q) or self._draw(pos[i], t_q)
+        view_a, box = self._own_box(int(ent[i]), t_q) or self._draw(pos[i], t_q, give)
         return BoxAnswer(view_a, box, None, give, agent, f"{agent} reaches {target}; give {give}")

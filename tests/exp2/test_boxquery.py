@@ -145,3 +145,13 @@ def test_drawer_writes_one_picture_per_kind_and_outcome(sally, tmp_path) -> None
     pngs = sorted(p.name for p in tmp_path.glob("*.png"))
     assert pngs and all(p.split("_")[0] in ("true", "false") for p in pngs)
     assert len(pngs) == len({tuple(p.split("_")[:3]) for p in pngs})  # one per (kind, outcome)
+
+
+def test_a_drawn_box_has_the_size_of_the_object_kind() -> None:
+    scene = build_scene("fig5_milk_seen", seed=0, views=1)
+    qa = BoxQA(scene.world, parse_from_truth(scene))
+    w = scene.world
+    for name in ("b01", "c00"):
+        j = w.object_index(name)
+        _, box = qa._draw(scene.timeline.obj_pos[100, j].astype(float), 100, name)
+        assert iou(box, tuple(float(v) for v in scene.truths[0].obj_box[100, j])) > 0.5, name
