@@ -186,6 +186,33 @@ class VideoFile(FrameSource):
                                        f"{self.length} frames announced)")
         return image
 
+    #: A sample further than this many frames after the previous one is reached by seeking,
+    #: a nearer one by decoding the frames between (cheaper than a seek, which decodes from
+    #: the previous key frame, and than opening the file again).
+    SEEK_GAP = 24
+
+    def sample(self, count: int) -> list[np.ndarray]:
+        """Up to ``count`` frames evenly spaced over the video, read through one capture."""
+        indices = np.unique(np.linspace(0, self.length - 1, min(count, self.length)).round().astype(int))
+        capture = self._open(self.path)
+        out, pos = [], 0
+        try:
+            for index in indices.tolist():
+                if index - pos > self.SEEK_GAP:
+                    capture.set(cv2.CAP_PROP_POS_FRAMES, index)
+                    pos = index
+                while pos < index and capture.grab():
+                    pos += 1
+                ok, image = capture.read()
+                pos += 1
+                if not ok or pos != index + 1:
+                    raise PerceptionInputError(f"{self.path}: frame {index} cannot be decoded (view {self.view}, "
+                                               f"{self.length} frames announced)")
+                out.append(image)
+        finally:
+            capture.release()
+        return out
+
     def __iter__(self) -> Iterator[Frame]:
         capture = self._open(self.path)
         try:

@@ -154,3 +154,20 @@ def test_sample_spreads_over_the_view(tmp_path):
     values = [round(float(im.mean())) for im in video.sample(3)]                   # frames 0, 4, 9 (x 20)
     assert all(abs(v - e) <= 2 for v, e in zip(values, [0, 80, 180], strict=True))
     assert len(folder.sample(50)) == 10
+
+
+def test_video_sample_reads_the_same_frames_as_seeking(tmp_path):
+    # one capture, decoding forward between near samples and seeking to far ones (SEEK_GAP)
+    from perception.readers import FrameSource, VideoFile
+
+    writer = cv2.VideoWriter(str(tmp_path / "v.mp4"), cv2.VideoWriter_fourcc(*"mp4v"), 10.0, (64, 48))
+    for i in range(120):
+        writer.write(_frame(2 * i))
+    writer.release()
+    video = open_view(tmp_path / "v.mp4", 0)
+    assert isinstance(video, VideoFile)
+    for count in (5, 25, 120):  # gaps of 30 (seeks), 5 (forward decoding) and 1 frame
+        sampled = video.sample(count)
+        by_seeking = FrameSource.sample(video, count)  # one open + seek per frame
+        assert len(sampled) == len(by_seeking) == count
+        assert all(np.array_equal(a, b) for a, b in zip(sampled, by_seeking, strict=True))
