@@ -1,19 +1,30 @@
-"""Compile parsed queries into ASP: one answer rule each, the demand it needs, explanation rules.
+"""Compile parsed queries into ASP: demand facts, answer rules, explanation rules.
 
-``answer(I, (V1,...,Vn))`` holds for every binding of query I's variables. Demand facts
-``need(Chain, T)`` and ``query_chain(Chain)`` make the rule base ground just the chains
-and time points the queries ask about.
+A query about a fluent, believed (``believes(...)`` of any depth) or real, is *direct*: it
+compiles to demand facts only -- ``need(Chain, T)`` and ``query_chain(Chain)`` for each
+chain it can name, ``xq_real(T)`` for reality -- and :func:`match_direct` reads its
+answers off the shown ``believes/3`` and ``holds/2`` atoms (one non-ground rule per query
+would cost the grounder an index per query). Other queries compile to one answer rule
+``answer(I, (V1,...,Vn))``, true for every binding of query I's variables, plus its demand.
 """
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Mapping, Sequence
+from itertools import product
+
+import clingo
+
 from kb.errors import QuerySyntaxError
-from kb.facts import chain_term
+from kb.facts import chain_term, symbol_to_value
 from queries.language import FLUENTS, QTerm, Query
 
-__all__ = ["EXPLAIN_RULES", "SHOW_ANSWERS", "SHOW_EXPLAIN", "compile_parts", "compile_query", "query_chains"]
+__all__ = ["EXPLAIN_RULES", "SHOW_ANSWERS", "SHOW_DIRECT", "SHOW_EXPLAIN", "chain_choices", "compile_parts",
+           "compile_query", "direct_demand", "is_direct", "match_direct", "query_chains"]
 
 SHOW_ANSWERS = "#show answer/2. #show failed/3."
+#: What direct queries are answered from (beliefs exist only where demanded).
+SHOW_DIRECT = "#show believes/3. #show holds(F,T) : holds(F,T), xq_real(T)."
 SHOW_EXPLAIN = (
     "#show xbecause/4. #show xmissed/5. #show xmissed_by/4. #show xwhere/3. #show xkept/4."
     " #show xcause/4. #show false_about/4. #show target/3. #show intended/4. #show wants/4."
@@ -29,6 +40,7 @@ xmissed(C,F,T,E,S) :- xwhy(C,F,T,P), key(F,K), effect(E,F2,S), key(F2,K), P <= S
 xmissed_by(C,E,S,A) :- xmissed(C,_,_,E,S), chain_agent(C,A), not witnesses(A,E,S).
 xwhere(A,S,R) :- xmissed_by(_,_,S,A), room_of(A,R,S).
 xkept(C,O,X,P) :- xwhy(C,at(O,X),T,_), kept_lookalike(C,O,X,P), P <= T.
+xreal(F,T) :- xq_real(T), holds(F,T).
 xcause(F,T,E,S) :- xreal(F,T), S = #max{ S2 : effect(_,F,S2), S2 < T }, effect(E,F,S).
 xrealkey(F,T,F2) :- false_about(_,_,F,T), key(F,K), holds(F2,T), key(F2,K).
 """
@@ -54,11 +66,86 @@ def compile_query(index: int, query: Query, time: int) -> str:
     return "\n".join(compile_parts(index, query, time))
 
 
-def query_chains(query: Query) -> str:
-    """Rules that make the rule base track the chains ``query`` names (any time point)."""
+def query_chains(query: Query, agents: Sequence[str] = ()) -> str:
+    """What makes the rule base track the chains ``query`` names (any time point): facts
+    for a direct query (``agents``: the scenario's), else a rule."""
     if not query.chain:
         return ""
+    if is_direct(query) and agents:
+        return "\n".join(sorted({f"query_chain({c})." for _, c in chain_choices(query, agents)}))
     return _rule(f"query_raw({_chain_text(query.chain)})", _chain_guards(query.chain))
+
+
+def is_direct(query: Query) -> bool:
+    """A fluent query, believed or real: answered by :func:`match_direct`."""
+    return query.core.kind == "fn" and query.core.name in FLUENTS
+
+
+def chain_choices(query: Query, agents: Sequence[str]) -> list[tuple[dict[str, str], str]]:
+    """Each assignment of the chain's variables to agents, with the chain term it names
+    (a believer repeated in a row counts once: [a,a] is [a])."""
+    names: list[str] = []
+    for i, a in enumerate(query.chain):
+        if a.kind == "var":
+            names.append(a.name if not a.name.startswith("_") else f"_{i}")
+    distinct = list(dict.fromkeys(names))
+    out = []
+    for values in product(agents, repeat=len(distinct)):
+        binding = dict(zip(distinct, values, strict=True))
+        chain: list[str] = []
+        for i, a in enumerate(query.chain):
+            name = a.name if a.kind == "const" else binding[a.name if not a.name.startswith("_") else f"_{i}"]
+            if not chain or chain[-1] != name:
+                chain.append(name)
+        out.append(({k: v for k, v in binding.items() if not k.startswith("_")}, chain_term(chain)))
+    return out
+
+
+def direct_demand(query: Query, time: int, agents: Sequence[str]) -> str:
+    """The demand facts of a direct query at (window-local) ``time``."""
+    if not query.chain:
+        return f"xq_real({time})."
+    return "\n".join(sorted({f"need({c},{time})." for _, c in chain_choices(query, agents)}))
+
+
+def match_direct(query: Query, time: int, agents: Sequence[str],
+                 beliefs: Mapping[tuple[str, int], Iterable[clingo.Symbol]],
+                 real: Mapping[int, Iterable[clingo.Symbol]]) -> set[tuple[str, ...]]:
+    """The answer rows of a direct query: its variables' values, in order, for every
+    believed (``beliefs``: fluents by chain term and time) or real (``real``: by time)
+    fluent that matches its core."""
+    rows: set[tuple[str, ...]] = set()
+    if query.chain:
+        cases = [(b, beliefs.get((c, time), ())) for b, c in chain_choices(query, agents)]
+    else:
+        cases = [({}, real.get(time, ()))]
+    for binding, fluents in cases:
+        for sym in fluents:
+            got = _unify(query.core, sym, binding)
+            if got is not None:
+                rows.add(tuple(got[v] for v in query.variables))
+    return rows
+
+
+def _unify(term: QTerm, sym: clingo.Symbol, bound: dict[str, str]) -> dict[str, str] | None:
+    """``bound`` extended so that ``term`` matches ``sym``, or None."""
+    if term.kind == "var":
+        if term.name.startswith("_"):
+            return bound
+        value = symbol_to_value(sym)
+        if term.name in bound:
+            return bound if bound[term.name] == value else None
+        return {**bound, term.name: value}
+    if term.kind == "const":
+        return bound if symbol_to_value(sym) == term.name else None
+    if sym.type != clingo.SymbolType.Function or sym.name != term.name or len(sym.arguments) != len(term.args):
+        return None
+    for arg, sub in zip(term.args, sym.arguments, strict=True):
+        got = _unify(arg, sub, bound)
+        if got is None:
+            return None
+        bound = got
+    return bound
 
 
 def compile_parts(index: int, query: Query, time: int) -> tuple[str, ...]:

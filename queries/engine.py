@@ -21,7 +21,8 @@ from kb.graph import build_graph
 from kb.model import ObjectSpec, Scenario
 from kb.persist import read_kb_file, write_kb_file
 from kb.scenario import load_scenario, validate
-from queries.compile import EXPLAIN_RULES, SHOW_ANSWERS, SHOW_EXPLAIN, compile_parts, query_chains
+from queries.compile import (EXPLAIN_RULES, SHOW_ANSWERS, SHOW_DIRECT, SHOW_EXPLAIN, compile_parts, direct_demand,
+                             is_direct, match_direct, query_chains)
 from queries.explain import Explanation, explain_answer
 from queries.language import Query, check_query, parse_query
 from rules.loader import RuleFile, core_rules, load_rule_file, parse_rule_text
@@ -118,7 +119,8 @@ class KB:
         horizon = self.scenario.horizon
         parsed = [self._parse(q, horizon) for q in queries]
         times = [horizon if q.time is None else q.time for q in parsed]
-        chains = "\n".join(filter(None, (query_chains(q) for q in parsed)))
+        agents = self.scenario.agents
+        chains = "\n".join(dict.fromkeys(filter(None, (query_chains(q, agents) for q in parsed))))
         spans = self._spans(horizon)
         out: list[list[Answer]] = [[] for _ in parsed]
         self.failures = []
@@ -128,8 +130,9 @@ class KB:
             last = w == len(spans) - 1
             mine = [i for i, t in enumerate(times) if start <= t < end or (last and t == end)]
             part = self._window(start, end, carried)
-            program = [scenario_facts(part), SHOW_ANSWERS, chains, "carried." if carried else ""]
-            program += ["\n".join(compile_parts(i, parsed[i], times[i] - start)) for i in mine]
+            program = [scenario_facts(part), SHOW_ANSWERS, SHOW_DIRECT, chains, "carried." if carried else ""]
+            program += [direct_demand(parsed[i], times[i] - start, agents) if is_direct(parsed[i])
+                        else "\n".join(compile_parts(i, parsed[i], times[i] - start)) for i in mine]
             if explain:
                 program += [EXPLAIN_RULES, SHOW_EXPLAIN]
             if not last:
@@ -172,14 +175,23 @@ class KB:
     def _collect(self, result: SolveResult, parsed: list[Query], times: list[int], mine: list[int],
                  start: int, explain: bool, out: list[list[Answer]]) -> None:
         rows: dict[int, set[tuple[str, ...]]] = {i: set() for i in mine}
+        beliefs: dict[tuple[str, int], list[clingo.Symbol]] = {}
+        real: dict[int, list[clingo.Symbol]] = {}
         for atom in result.atoms:
-            if atom.name == "answer":
+            if atom.name == "believes" and len(atom.arguments) == 3:
+                chain, fluent, when = atom.arguments
+                beliefs.setdefault((str(chain), when.number), []).append(fluent)
+            elif atom.name == "holds" and len(atom.arguments) == 2:
+                real.setdefault(atom.arguments[1].number, []).append(atom.arguments[0])
+            elif atom.name == "answer":
                 index, binding = atom.arguments
                 rows[index.number].add(tuple(symbol_to_value(v) for v in binding.arguments))
             elif atom.name == "failed":
                 event, step, why = atom.arguments
                 self.failures.append((str(event), step.number + start, str(why)))
         for i in mine:
+            if is_direct(parsed[i]):
+                rows[i] = match_direct(parsed[i], times[i] - start, self.scenario.agents, beliefs, real)
             for row in sorted(rows[i]):
                 bindings = dict(zip(parsed[i].variables, row, strict=True))
                 expl = (explain_answer(parsed[i], bindings, times[i] - start, result.atoms, start)

@@ -1,6 +1,7 @@
 % belief.lp -- beliefs of any order, by the Principle of Inertia.
 %
-% Defines:   bpoint/2, blast/3, bv/4, believes/3, final_bv/3, bwhy/4, kept_lookalike/4, retract/3
+% Defines:   bpoint/2, snap/2, bsnap/3, bv/4, believes/3, final_bv/3, bwhy/4, kept_lookalike/4,
+%            retract/3
 % Reads:     world.lp, perception.lp; communication.lp (heard/4);
 %            optional: init_believes/2 (initial beliefs), need/2 (query demand: chain, time),
 %            need_raw/2 (the same for chains still to normalise), carried/0 (time 0 continues
@@ -10,24 +11,29 @@
 % Tested by: tests/rules/test_belief.py
 %
 % A chain C = [A1,...,Ak] only learns through events and observations that reach all of
-% its agents (docs/semantics.md). Beliefs are stored only at the chain's belief points
-% (time 0 and the time points right after it received information) as bv(C,Key,Value,T),
-% every location and room key with a value, `unknown` until learnt;
-% between two points they are unchanged, and blast/3 finds the point in force.
-
+% its agents (docs/semantics.md). Its belief points (bpoint/2) are time 0 and the time points
+% right after it received information. Beliefs are stored as bv(C,Key,Value,T), the value of
+% Key from T on, until the next bv of that key (`unknown` until learnt): a snapshot of every
+% location, room and state key at the chain's snapshot points (snap/2: time 0 and the points
+% where it observes), and in between only the keys an event or a claim changed. Only the
+% observation stage reads earlier beliefs, so only snapshots depend on snapshots; bsnap/3
+% finds the snapshot in force at each time, and believes/3 is read off at demanded times.
 #defined need/2.
 #defined need_raw/2.
 #defined carried/0.
 #defined heard/4.
 
-% --- belief points and the point in force at each time ------------------------
+% --- belief points, snapshot points and the snapshot in force at each time ----------
 bpoint(C,0) :- chain(C).
 bpoint(C,T+1) :- all_witness(C,E,T), ok(E,T).
 bpoint(C,T+1) :- sees_leave(C,_,T).
 bpoint(C,T) :- observing(C,T).
-blast(C,T,T) :- bpoint(C,T).
-blast(C,T+1,L) :- blast(C,T,L), time(T+1), not bpoint(C,T+1).
-bprev(C,T,L) :- bpoint(C,T), T > 0, blast(C,T-1,L).
+snap(C,0) :- chain(C).
+snap(C,T) :- observing(C,T).
+bsnap(C,T,T) :- snap(C,T).
+bsnap(C,T+1,J) :- bsnap(C,T,J), time(T+1), not snap(C,T+1).
+% The snapshot before an observation at T.
+psnap(C,T,J) :- observing(C,T), T > 0, bsnap(C,T-1,J).
 
 % --- stage 0: initial beliefs ---------------------------------------------------
 % Every location and room key has a believed value, `unknown` until something is learnt;
@@ -51,11 +57,19 @@ bnew(C,F,T,Why) :- bsee(C,F,T,Why).
 bnew(C,F,T,Why) :- bhear(C,F,T,Why).
 touched(C,K,T) :- bnew(C,F,T,_), key(F,K).
 touched(C,K,T) :- bclear(C,K,T).
-% Mid beliefs (before observation): the new values, and the carried ones of keys
-% nothing touched. Where the chain observes nothing, they are its beliefs (bv/4) at once.
+% Between snapshots a belief changes only by these new values: dk(C,K,J,T) says key K
+% changed at T, in the segment of snapshot J; dlast/4 is its last change there.
+bv(C,K,F,T) :- bnew(C,F,T,_), key(F,K), not observing(C,T).
+bv(C,K,unknown,T) :- bclear(C,K,T), not observing(C,T).
+dk(C,K,J,T) :- touched(C,K,T), not observing(C,T), bsnap(C,T,J).
+dkey(C,K,J) :- dk(C,K,J,_).
+dlast(C,K,J,T) :- dkey(C,K,J), T = #max{ S : dk(C,K,J,S) }.
+% Mid beliefs at an observation (before it): the new values, and for keys nothing touched
+% then, their last change since the previous snapshot, or else that snapshot's value.
 mid(C,K,F,T) :- bnew(C,F,T,_), key(F,K), observing(C,T).
 mid(C,K,unknown,T) :- bclear(C,K,T), observing(C,T).
-mid(C,K,V,T) :- bprev(C,T,L), bv(C,K,V,L), not touched(C,K,T), observing(C,T).
+mid(C,K,V,T) :- psnap(C,T,J), dlast(C,K,J,S), bv(C,K,V,S), not touched(C,K,T).
+mid(C,K,V,T) :- psnap(C,T,J), bv(C,K,V,J), not dkey(C,K,J), not touched(C,K,T).
 mid(C,K,V,0) :- init_mid(C,K,V).
 
 % --- stage 3: observation against the real state --------------------------------
@@ -86,10 +100,7 @@ learnt(C,O,F,Y,T) :- free(C,O,T), seen_at(C,O,Y,T), site_fluent(F,O,Y),
 unseen(C,O,T) :- free(C,O,T), not seen_obj(C,O,T).
 seen_obj(C,O,T) :- seen_at(C,O,_,T).
 
-% --- beliefs at each point: bv(C,Key,Value,T), Value a fluent or unknown ------------
-bv(C,K,F,T) :- bnew(C,F,T,_), key(F,K), not observing(C,T).
-bv(C,K,unknown,T) :- bclear(C,K,T), not observing(C,T).
-bv(C,K,V,T) :- bprev(C,T,L), bv(C,K,V,L), not touched(C,K,T), not observing(C,T).
+% --- beliefs at each snapshot: bv(C,Key,Value,T), Value a fluent or unknown -----------
 % Locations, when observing.
 bv(C,loc(O),F,T) :- confirmed(C,O,T), mid(C,loc(O),F,T).
 bv(C,loc(O),F,T) :- kept_lookalike(C,O,_,T), mid(C,loc(O),F,T).
@@ -116,9 +127,17 @@ bwhy(C,in(B,R),T,observed(R,T)) :- seen_in(C,B,R,T), not mid(C,room(B),in(B,R),T
 bwhy(C,val(O,K,V),T,peeked(O,T)) :- obs_vals(C,O,T), holds(val(O,K,V),T), not mid(C,val(O,K),val(O,K,V),T).
 bwhy(C,F,0,initial) :- init_mid(C,_,F), bv(C,_,F,0), F != unknown.
 
-% --- the state at the last time point, handed to the next window of a long scenario ---
-final_bv(C,K,V) :- horizon(N), blast(C,N,L), bv(C,K,V,L), V != unknown.
-
-% --- beliefs at the times queries ask about ---------------------------------------
+% --- beliefs at demanded times (queries, the last time point) ------------------------
+% At T in the segment of snapshot J: a key's last change at or before T, else J's value.
 need(N,T) :- need_raw(C,T), norm(C,N).
-believes(C,F,T) :- need(C,T), blast(C,T,L), bv(C,_,F,L), F != unknown.
+want(C,T) :- need(C,T).
+want(C,N) :- chain(C), horizon(N).
+wseg(C,T,J) :- want(C,T), bsnap(C,T,J).
+wlast(C,K,T,S) :- wseg(C,T,J), dkey(C,K,J), S = #max{ S2 : dk(C,K,J,S2), S2 <= T }, S > J.
+wchanged(C,K,T) :- wlast(C,K,T,_).
+bat(C,K,V,T) :- wlast(C,K,T,S), bv(C,K,V,S).
+bat(C,K,V,T) :- wseg(C,T,J), bv(C,K,V,J), not wchanged(C,K,T).
+believes(C,F,T) :- need(C,T), bat(C,_,F,T), F != unknown.
+
+% --- the state at the last time point, handed to the next window of a long scenario ---
+final_bv(C,K,V) :- horizon(N), bat(C,K,V,N), V != unknown.

@@ -1,6 +1,6 @@
 % perception.lp -- who witnesses each event, and which sites a chain observes when.
 %
-% Defines:   actor/2, event_room/3, witnesses/3, leaves/3, sees_leave/3, lookalike/2, look/2,
+% Defines:   actor/2, acts/3, event_room/3, witnesses/3, leaves/3, sees_leave/3, lookalike/2, look/2,
 %            chain/1, norm/2, chain_agent/2, chain_first/2, chain_last/2, all_witness/3,
 %            lookaround/3, obs_site/3, obs_room/3, obs_vals/3, observing/2, content/3
 % Reads:     world.lp; agent/1, object/1, place/1, room/1, in_room/2, open/1, attr/3;
@@ -43,7 +43,8 @@ actor(announce(A,F),A) :- happens(announce(A,F),_).
 event_room(enter(A,R),R,T) :- happens(enter(A,R),T).
 event_room(exit(A,R),R,T) :- happens(exit(A,R),T).
 event_room(reveal(P),R,T) :- happens(reveal(P),T), in_room(P,R).
-event_room(E,R,T) :- happens(E,T), actor(E,A), room_of(A,R,T), not own_room(E).
+acts(A,E,T) :- happens(E,T), actor(E,A).
+event_room(E,R,T) :- acts(A,E,T), room_of(A,R,T), not own_room(E).
 own_room(enter(A,R)) :- happens(enter(A,R),_).
 own_room(exit(A,R)) :- happens(exit(A,R),_).
 own_room(tell(A,B,F)) :- happens(tell(A,B,F),_).

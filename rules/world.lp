@@ -124,4 +124,9 @@ holds(F,T+1) :- effect(_,F,T).
 % The state at the last time point, handed to the next window of a long scenario.
 final_holds(F) :- horizon(N), holds(F,N).
 holds(F,T+1) :- holds(F,T), key(F,K), not mentioned(K,T), time(T+1).
-holds(F,T+1) :- holds(F,T), key(F,K), mentioned(K,T), time(T+1), failed(E,T,_) : mentions(E,K,T).
+% A key mentioned at T keeps its value when every event mentioning it failed: checked
+% directly when one event mentions it (the usual case), else over all of them.
+mentions_count(K,T,N) :- mentioned(K,T), N = #count{ E : mentions(E,K,T) }.
+kept(K,T) :- mentions_count(K,T,1), mentions(E,K,T), failed(E,T,_).
+kept(K,T) :- mentions_count(K,T,N), N > 1, failed(E,T,_) : mentions(E,K,T).
+holds(F,T+1) :- kept(K,T), holds(F,T), key(F,K), time(T+1).
