@@ -215,7 +215,7 @@ class BoxQA:
         best = None
         height, ratio = self._shape(obj)
         for k, cam in enumerate(self.world.cameras):
-            pts = np.array([pos, pos + [0, 0, height]])
+            pts = np.array([pos, pos + np.array([0.0, 0.0, height])])
             uv, ok = self._project(k, pts)
             if not ok[0]:
                 continue

@@ -112,7 +112,8 @@ def test_single_view_helping_quota_and_state_flag() -> None:
     summary, rows = run_exp2([], [seen, unseen], seed=0, truth=True, n_multi=0, n_single=10)
     helping = [r for r in rows if r.kind == "helping"]
     assert summary["single_view"]["queries"] == len(rows) == 10
-    assert {r.scene for r in helping} == {"fig5_milk_seen", "fig5_milk_unseen"} and len(helping) == 2
+    assert {r.scene for r in helping} == {"fig5_milk_seen", "fig5_milk_unseen"}
+    assert len(helping) == 2
     # only the box emptied unseen needs the content to be perceived
     assert [r.needs_state for r in helping if r.scene == "fig5_milk_unseen"] == [True]
     assert [r.needs_state for r in helping if r.scene == "fig5_milk_seen"] == [False]
@@ -143,7 +144,8 @@ def test_drawer_writes_one_picture_per_kind_and_outcome(sally, tmp_path) -> None
 
     run_exp2([], [sally], seed=0, truth=True, n_multi=0, n_single=4, sampling="all", on_answer=_drawer(tmp_path, 1))
     pngs = sorted(p.name for p in tmp_path.glob("*.png"))
-    assert pngs and all(p.split("_")[0] in ("true", "false") for p in pngs)
+    assert pngs
+    assert all(p.split("_")[0] in ("true", "false") for p in pngs)
     assert len(pngs) == len({tuple(p.split("_")[:3]) for p in pngs})  # one per (kind, outcome)
 
 
