@@ -193,11 +193,11 @@ def bench_exp1_command(dataset: str | None, seed: int | None, scenes: int, frame
     $ beliefkb bench exp1 --seed 0 --scenes 1 --frames 300 --queries 100 --hide-progress
     queries 100 (scenes 0); per bin ...
     """
+    from collections import Counter
+
     from kb.fusion.config import FusionConfig
     from kb.fusion.fit import load_params
     from perception.sim.dataset import iter_scenes
-    from collections import Counter
-
     from queries.exp1 import run_set, table
 
     spec, where = _scenes(dataset, seed, scenes, frames)

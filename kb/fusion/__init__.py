@@ -6,7 +6,9 @@
 - :mod:`kb.fusion.views`, :mod:`kb.fusion.batch` — proposals per view and stacked per frame,
   the camera rig;
 - :mod:`kb.fusion.costs`, :mod:`kb.fusion.joint` — per-frame energies and the joint parse graph
-  over time (held-by states); :mod:`kb.fusion.states` — its runs of unchanged state;
+  over time (held-by states); :mod:`kb.fusion.heldby`, :mod:`kb.fusion.duplicates` — its
+  held-by and duplicate rules; :mod:`kb.fusion.identity` — the appearance gate and
+  re-identification; :mod:`kb.fusion.states` — its runs of unchanged state;
 - :mod:`kb.fusion.kalman`, :mod:`kb.fusion.motfile` — the single-view tracker's filter and
   MOTChallenge files (the tracker itself is :mod:`kb.tracking`).
 """

@@ -29,7 +29,7 @@ __all__ = ["appearance_gate", "fit_appearance_gate", "reidentification_energy"]
 
 
 def appearance_gate(feat: np.ndarray | None, feat_tilde: np.ndarray, gate: float) -> np.ndarray | None:
-    """(N, M) bool: pairs whose E_A (Eq. 14, ``‖φ^e − φ^ẽ‖₂``) exceeds ``gate`` (forbidden).
+    """(N, M) bool: pairs whose E_A (Eq. 14, ``‖φ^e - φ^ẽ‖₂``) exceeds ``gate`` (forbidden).
 
     ``feat`` (N, D) are the entities' pooled features, ``feat_tilde`` (M, D) the proposals'.
     None when there is nothing to gate (no features, ``gate <= 0``, mismatched widths).

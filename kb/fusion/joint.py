@@ -17,8 +17,11 @@ while an agent stands within ``reach``, and stays missing for ``take_after`` fra
 becomes held by that agent (``s = j``), the paper's "vanishes at a hand" case; unseen held objects travel
 with their holder, in and out of every view, until a proposal re-identifies them.
 
-This is the fusion skeleton: no visibility reasoning beyond "projects into the image"
-(occlusion by people or containers is not modelled), no smoothing over time.
+Identity by appearance (:mod:`kb.fusion.identity`): pairs whose E_A exceeds a gate are
+forbidden, and unmatched proposals are re-identified by appearance as unseen entities before
+any birth. The held-by rules live in :mod:`kb.fusion.heldby` (take with occlusion by people,
+carry, put down, sticky holder), the duplicate rules in :mod:`kb.fusion.duplicates`; both are
+mixed into :class:`JointFusion`. No occlusion by containers, no smoothing over time.
 """
 
 from __future__ import annotations
@@ -33,6 +36,8 @@ from kb.fusion.assignment import resolve_identities, resolve_views
 from kb.fusion.batch import CameraRig, ViewBatch, stack_views
 from kb.fusion.config import FusionConfig
 from kb.fusion.costs import CostInputs, agent_cost, object_cost
+from kb.fusion.duplicates import DuplicateRules
+from kb.fusion.heldby import HeldByRules
 from kb.fusion.identity import appearance_gate, reidentify
 from kb.fusion.views import ViewProposals
 
@@ -110,7 +115,7 @@ class FusionResult:
     assigned: np.ndarray
 
 
-class JointFusion:
+class JointFusion(HeldByRules, DuplicateRules):
     """Incremental fusion of synchronised views; call :meth:`step` once per frame.
 
     ``cameras`` need ``K``, ``R``, ``t``, ``width`` and ``height`` (pinhole model of
@@ -195,24 +200,6 @@ class JointFusion:
             self._views_now = (ids, batch.view[props])
         return self._update(ents, ids, pos, batch.feature[props])
 
-    def _sticky(self, ent: np.ndarray, s_pair: np.ndarray, hand: np.ndarray) -> np.ndarray:
-        """A held object stays with its holder while the holder is within ``reach`` of it.
-
-        The pair energy names the agent nearest the proposal; when two people stand close
-        that flips from frame to frame, and a wrong holder drags the object's expected
-        position away (its next detection then goes to another entity). A hand-over is
-        rare (E_ST prices free/held only), so the current holder is kept when it can be.
-        """
-        prev = self.objects.holder[ent]
-        swap = np.flatnonzero((s_pair > 0) & (prev > 0) & (prev != s_pair))
-        if len(swap) == 0:
-            return s_pair
-        d = np.linalg.norm(hand[swap, :2] - self.agents.pos[prev[swap] - 1, :2], axis=1)
-        ok = (d <= self.cfg.reach) & self.agents.alive[prev[swap] - 1]
-        out = s_pair.copy()
-        out[swap[ok]] = prev[swap[ok]]
-        return out
-
     def _states(self, ent: np.ndarray, s_pair: np.ndarray) -> None:
         """Held-by state of each matched object: the state of its cheapest pair (any view)."""
         holder = self.objects.holder
@@ -223,42 +210,6 @@ class JointFusion:
         picked = seen & (holder == 0) & (held_votes > 0)
         self.objects.origin[picked] = self.objects.pos[picked]
         holder[seen] = held_votes[seen]
-
-    def _reclaim(self, pairs: np.ndarray, cols: np.ndarray, world: np.ndarray, tolerance: np.ndarray,
-                 feature: np.ndarray) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
-        """Unmatched object proposals that re-identify held, unseen objects (put down).
-
-        A proposal within ``tolerance`` of where a held object was taken from (it was only
-        hidden, or put back), or within ``reach`` of its holder (put down nearby), is that
-        object, now free: matched before any birth. Returns the extended pairs and the
-        proposals still unmatched.
-        """
-        objs = self.objects
-        cand = (objs.holder > 0) & objs.alive
-        cand[pairs[:, 0]] = False
-        idx = np.flatnonzero(cand)
-        if len(idx) == 0 or len(cols) == 0:
-            return pairs, cols
-        w = world[cols]
-        d_origin = np.linalg.norm(objs.origin[idx, None, :2] - w[None, :, :2], axis=2)
-        d_origin[~(d_origin <= tolerance[None, cols])] = np.inf
-        hand = self.agents.pos[objs.holder[idx] - 1]
-        d_hand = np.linalg.norm(hand[:, None, :2] - w[None, :, :2], axis=2)
-        d_hand[~(d_hand <= self.cfg.reach)] = np.inf
-        cost = np.minimum(d_origin, d_hand + self.cfg.reach)
-        far = appearance_gate(None if objs.feat is None else objs.feat[idx], feature[cols], self.cfg.appearance_gate)
-        if far is not None:
-            cost[far] = np.inf
-        result = resolve_identities(cost, 0.0, self.cfg.new_entity_cost)
-        if len(result.pairs) == 0:
-            return pairs, cols
-        ent = idx[result.pairs[:, 0]]
-        objs.holder[ent] = 0
-        objs.origin[ent] = np.nan
-        got = np.column_stack([ent, cols[result.pairs[:, 1]]]).astype(pairs.dtype)
-        rest = np.setdiff1d(np.arange(len(cols)), result.pairs[:, 1])
-        log.debug("held objects %s re-identified where put down", ent)
-        return np.concatenate([pairs, got]), cols[rest]
 
     def _reid(self, ents: _Entities, kind: int, batch: ViewBatch, pairs: np.ndarray,
               cols: np.ndarray, world: np.ndarray) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
@@ -342,164 +293,6 @@ class JointFusion:
         ents.hits += seen
         ents.prune(self.cfg.confirm_hits)
         return seen
-
-    def _consistent(self, ids: np.ndarray, pos: np.ndarray, mean: np.ndarray) -> np.ndarray:
-        """(N, 3) new object positions: the mean over views, unless the views disagree.
-
-        When an object's matched positions spread more than ``view_spread`` (metres,
-        horizontally) around their mean, two views gave it detections of two different objects
-        (look-alikes side by side); their mean would sit between the two, where next frame
-        either view's detections fit it as well. The position nearest its previous one is kept.
-        """
-        spread = np.zeros(len(mean))
-        np.maximum.at(spread, ids, np.linalg.norm(pos[:, :2] - mean[ids, :2], axis=1))
-        bad = spread > self.cfg.view_spread
-        if not bad.any():
-            return mean
-        d = np.linalg.norm(pos[:, :2] - self.objects.pos[ids, :2], axis=1)
-        for e in np.flatnonzero(bad).tolist():
-            rows = np.flatnonzero(ids == e)
-            mean[e] = pos[rows[np.argmin(d[rows])]]
-        return mean
-
-    def _carry(self, seen: np.ndarray) -> None:
-        """Held objects not seen this frame travel with their holder."""
-        objs, agents = self.objects, self.agents
-        held = objs.holder > 0
-        hand = agents.pos[np.maximum(objs.holder - 1, 0)] if len(agents) else objs.pos
-        carried = held & ~seen
-        objs.pos[carried, :2] = hand[carried, :2]
-        objs.pos[carried, 2] = self.cfg.hand_z
-
-    def _merge(self) -> None:
-        """Two confirmed free objects seen closer than ``merge_dist`` for ``merge_after`` frames are one.
-
-        So are two held by the same agent (``merge_held``); in both cases only if they pass
-        the appearance gate.
-
-        The younger joins the older, if it is itself new (seen in at most ``merge_after`` +
-        ``confirm_hits`` + 20 frames): a duplicate just born beside an entity, not an object
-        with a history that was put where another one's stale entity rests (a swap).
-
-        The younger dies and its past rows are reported under the older's id
-        (:meth:`result`), so a duplicate born beside an object's own entity (when a nearby
-        detection took the entity's place for a frame) does not split its history.
-        """
-        objs = self.objects
-        live = np.flatnonzero(objs.alive & (objs.hits >= self.cfg.confirm_hits))
-        d = np.linalg.norm(objs.pos[live, None, :] - objs.pos[None, live, :], axis=2)
-        h = objs.holder[live]
-        near = (d < self.cfg.merge_dist) & (h[:, None] == 0) & (h[None, :] == 0)
-        if self.cfg.merge_held:  # two entities in one hand
-            near |= (h[:, None] > 0) & (h[:, None] == h[None, :])
-        i, j = np.nonzero(np.triu(near, k=1))
-        pairs = zip(live[i].tolist(), live[j].tolist(), strict=True)
-        both = self._seen_together() if self.cfg.merge_apart else set()
-        close = {(a, b): self._close.get((a, b), 0) + 1 for a, b in pairs if (a, b) not in both}
-        self._close = close
-        for (a, b), n in close.items():
-            young = objs.hits[b] <= self.cfg.merge_after + self.cfg.confirm_hits + 20
-            if n >= self.cfg.merge_after and young and objs.alive[a] and objs.alive[b] and self._looks_alike(a, b):
-                objs.alive[b] = False
-                objs.alias[b] = a
-                objs.hits[a] += objs.hits[b]
-                log.debug("object %d merged into %d", b, a)
-
-    def _seen_together(self) -> set[tuple[int, int]]:
-        """Object pairs (a < b) each given a detection of the same view this frame: two objects."""
-        ids, views = self._views_now
-        out: set[tuple[int, int]] = set()
-        for v in np.unique(views).tolist():
-            e = np.unique(ids[views == v]).tolist()
-            out.update((a, b) for k, a in enumerate(e) for b in e[k + 1 :])
-        return out
-
-    def _looks_alike(self, a: int, b: int) -> bool:
-        """Whether objects ``a`` and ``b`` pass the appearance gate (True without features)."""
-        feat = self.objects.feat
-        far = appearance_gate(None if feat is None else feat[[a]], feat[[b]] if feat is not None else np.zeros((1, 0)),
-                              self.cfg.appearance_gate)  # fmt: skip
-        return far is None or not bool(far[0, 0])
-
-    def _roots(self) -> np.ndarray:
-        """(N,) the entity each object's rows are reported under (merges followed to the end)."""
-        root = self.objects.alias.copy()
-        for _ in range(len(root)):
-            nxt = root[root]
-            if np.array_equal(nxt, root):
-                break
-            root = nxt
-        return root
-
-    def _off_surface(self, seen: np.ndarray) -> np.ndarray:
-        """(N,) bool: free objects seen this frame off every support surface, a person within reach.
-
-        A cup does not float: seen where no table, shelf or container is, next to a person,
-        it is in that person's hand (its taker is set to that person).
-        """
-        objs, agents, sf = self.objects, self.agents, self.cfg.surfaces
-        pos = objs.pos
-        on = ((pos[:, None, 0] >= sf[None, :, 0]) & (pos[:, None, 0] <= sf[None, :, 2])
-              & (pos[:, None, 1] >= sf[None, :, 1]) & (pos[:, None, 1] <= sf[None, :, 3])
-              & (np.abs(pos[:, None, 2] - sf[None, :, 4]) < 0.05)).any(axis=1)  # fmt: skip
-        dist = np.linalg.norm(pos[:, None, :2] - agents.pos[None, :, :2], axis=2)
-        dist[:, ~agents.alive] = np.inf
-        near = dist.min(axis=1) <= self.cfg.reach
-        out = seen & ~on & near & (objs.holder == 0) & objs.alive
-        objs.taker[out] = dist[out].argmin(axis=1) + 1
-        return out
-
-    def _in_clear_view(self, agents: ViewBatch) -> np.ndarray:
-        """(N,) bool: each object projects into some view where no person's box covers it.
-
-        A person's box is approximated from its proposal's ground point and height (width
-        ``occluder_width`` x height): an object behind it is hidden, not gone.
-        """
-        pos = self.objects.pos
-        vis = self.rig.visible(pos)  # (V, N)
-        if not self.cfg.occlusion or len(agents) == 0 or len(pos) == 0:
-            return vis.any(axis=0)
-        uvw = self.rig.P[:, :, :3] @ pos.T + self.rig.P[:, :, 3:]  # (V, 3, N)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            uv = uvw[:, :2] / uvw[:, 2:3]  # (V, 2, N)
-        p_uv = uv[agents.view]  # (A, 2, N): each person against the objects in its own view
-        half = (self.cfg.occluder_width / 2 * agents.height)[:, None]
-        cover = ((np.abs(p_uv[:, 0] - agents.uv[:, 0:1]) <= half)
-                 & (p_uv[:, 1] <= agents.uv[:, 1:2]) & (p_uv[:, 1] >= (agents.uv[:, 1] - agents.height)[:, None]))  # fmt: skip
-        hidden = np.zeros_like(vis)
-        np.logical_or.at(hidden, agents.view, cover)
-        return (vis & ~hidden).any(axis=0)
-
-    def _take(self, seen: np.ndarray, clear: np.ndarray) -> None:
-        """An object that vanishes where it should be visible, next to an agent, becomes held.
-
-        The agent within ``reach`` when the object first goes missing is its taker; if the
-        object is still missing ``take_after`` frames later it is held by that agent (a
-        person passing in front of it hides it only briefly).
-        """
-        objs, agents = self.objects, self.agents
-        taker = objs.taker
-        taker[seen | (objs.holder > 0)] = 0
-        objs.clear_miss = np.where(seen | (objs.holder > 0), 0, objs.clear_miss + clear)
-        vanished = (objs.holder == 0) & ~seen & (objs.missing == 1) & objs.alive
-        if len(agents) and vanished.any():
-            vanished &= self.rig.visible(objs.pos).any(axis=0)
-            dist = np.linalg.norm(objs.pos[:, None, :2] - agents.pos[None, :, :2], axis=2)
-            dist[:, ~agents.alive] = np.inf
-            nearest = dist.argmin(axis=1)
-            near = dist[np.arange(len(objs)), nearest] <= self.cfg.reach
-            taker[vanished & near] = nearest[vanished & near] + 1
-        take = (taker > 0) & (objs.missing >= self.cfg.take_after) & (objs.holder == 0)
-        take &= objs.clear_miss >= self.cfg.clear_after
-        if self.cfg.off_surface_held and len(self.cfg.surfaces) and len(agents):
-            take |= self._off_surface(seen)
-        if not take.any():
-            return
-        objs.holder[take] = taker[take]
-        objs.origin[take] = objs.pos[take]
-        objs.pos[take, :2] = agents.pos[taker[take] - 1, :2]
-        objs.pos[take, 2] = self.cfg.hand_z
-        log.debug("objects %s taken by agents %s", np.flatnonzero(take), taker[take] - 1)
 
     def confirmed(self) -> tuple[int, int]:
         """Numbers of objects and agents seen in at least ``confirm_hits`` frames."""

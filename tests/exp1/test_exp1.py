@@ -114,7 +114,10 @@ def test_failures_count_every_wrong_joint_answer(scene) -> None:  # type: ignore
     assert sum(reasons.values()) == int((~part["joint"]).sum())
     steps1, steps2 = {"none", "det_ok", "det_wrong", "proj"}, {"-", "det_ok", "det_wrong", "held", "proj", "dead"}
     for b, s1, s2, truly, det in reasons:
-        assert 0 <= b <= 3 and s1 in steps1 and s2 in steps2 and truly in {"held", "free"}
+        assert 0 <= b <= 3
+        assert s1 in steps1
+        assert s2 in steps2
+        assert truly in {"held", "free"}
         assert det in {"detected", "detected elsewhere", "not detected"}
 
 

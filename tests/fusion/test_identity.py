@@ -10,7 +10,12 @@ import pytest
 from kb.errors import BeliefKBError
 from kb.fusion.batch import ViewBatch
 from kb.fusion.config import FusionConfig
-from kb.fusion.identity import appearance_gate, fit_appearance_gate, reidentification_energy, reidentify
+from kb.fusion.identity import (
+    appearance_gate,
+    fit_appearance_gate,
+    reidentification_energy,
+    reidentify,
+)
 from kb.fusion.joint import JointFusion
 from perception.calibration import look_at
 
@@ -33,9 +38,11 @@ def test_reidentification_prefers_the_nearest_look_alike() -> None:
     pos = np.array([[0.0, 0.0, 0.0], [3.0, 0.0, 0.0], [0.1, 0.0, 0.0]])
     world = np.array([[2.9, 0.0, 0.75]])
     ent, col = reidentify(feat, pos, np.arange(3), np.zeros(3), RED[None], world, 0.7, 2.0, 12.0)
-    assert ent.tolist() == [1] and col.tolist() == [0]  # the blue one is nearer but looks different
+    assert ent.tolist() == [1]  # the blue one is nearer but looks different
+    assert col.tolist() == [0]
     cost = reidentification_energy(feat, RED[None], np.array([[1.0], [1.0], [1.0]]), 0.7, 2.0)
-    assert np.isinf(cost[2, 0]) and cost[0, 0] == pytest.approx(0.5)
+    assert np.isinf(cost[2, 0])
+    assert cost[0, 0] == pytest.approx(0.5)
 
 
 def test_fitted_gate_lies_between_same_and_different_looks() -> None:
@@ -77,7 +84,9 @@ def test_two_people_crossing_stay_two_agents() -> None:
     res = f.result()
     rows = res.assigned[res.assigned[:, 2] == 1]
     ids = [set(rows[rows[:, 3] == p, 4].tolist()) for p in (0, 1)]
-    assert len(ids[0]) == 1 and len(ids[1]) == 1 and ids[0] != ids[1]  # one agent each, all along
+    assert len(ids[0]) == 1  # one agent each, all along
+    assert len(ids[1]) == 1
+    assert ids[0] != ids[1]
 
 
 def test_a_person_who_leaves_and_returns_far_away_is_reidentified() -> None:

@@ -1,0 +1,103 @@
+"""Duplicate and consistency rules of the joint fusion: one entity per object.
+
+:class:`DuplicateRules` is mixed into :class:`kb.fusion.joint.JointFusion` (it uses its
+``objects``, ``cfg`` and per-frame bookkeeping): positions from views that disagree are not
+averaged into a point between two objects, young look-alike duplicates (free and close, or in
+one hand) are merged into the older entity and their rows reported under its id, and two
+objects detected side by side in one view are never merged.
+"""
+
+from __future__ import annotations
+
+import logging
+
+import numpy as np
+
+from kb.fusion.identity import appearance_gate
+
+log = logging.getLogger(__name__)
+
+__all__ = ["DuplicateRules"]
+
+
+class DuplicateRules:
+    """Duplicate-handling methods of :class:`kb.fusion.joint.JointFusion` (a mixin)."""
+
+    def _consistent(self, ids: np.ndarray, pos: np.ndarray, mean: np.ndarray) -> np.ndarray:
+        """(N, 3) new object positions: the mean over views, unless the views disagree.
+
+        When an object's matched positions spread more than ``view_spread`` (metres,
+        horizontally) around their mean, two views gave it detections of two different objects
+        (look-alikes side by side); their mean would sit between the two, where next frame
+        either view's detections fit it as well. The position nearest its previous one is kept.
+        """
+        spread = np.zeros(len(mean))
+        np.maximum.at(spread, ids, np.linalg.norm(pos[:, :2] - mean[ids, :2], axis=1))
+        bad = spread > self.cfg.view_spread
+        if not bad.any():
+            return mean
+        d = np.linalg.norm(pos[:, :2] - self.objects.pos[ids, :2], axis=1)
+        for e in np.flatnonzero(bad).tolist():
+            rows = np.flatnonzero(ids == e)
+            mean[e] = pos[rows[np.argmin(d[rows])]]
+        return mean
+
+    def _merge(self) -> None:
+        """Two confirmed free objects seen closer than ``merge_dist`` for ``merge_after`` frames are one.
+
+        So are two held by the same agent (``merge_held``); in both cases only if they pass
+        the appearance gate.
+
+        The younger joins the older, if it is itself new (seen in at most ``merge_after`` +
+        ``confirm_hits`` + 20 frames): a duplicate just born beside an entity, not an object
+        with a history that was put where another one's stale entity rests (a swap).
+
+        The younger dies and its past rows are reported under the older's id
+        (:meth:`result`), so a duplicate born beside an object's own entity (when a nearby
+        detection took the entity's place for a frame) does not split its history.
+        """
+        objs = self.objects
+        live = np.flatnonzero(objs.alive & (objs.hits >= self.cfg.confirm_hits))
+        d = np.linalg.norm(objs.pos[live, None, :] - objs.pos[None, live, :], axis=2)
+        h = objs.holder[live]
+        near = (d < self.cfg.merge_dist) & (h[:, None] == 0) & (h[None, :] == 0)
+        if self.cfg.merge_held:  # two entities in one hand
+            near |= (h[:, None] > 0) & (h[:, None] == h[None, :])
+        i, j = np.nonzero(np.triu(near, k=1))
+        pairs = zip(live[i].tolist(), live[j].tolist(), strict=True)
+        both = self._seen_together() if self.cfg.merge_apart else set()
+        close = {(a, b): self._close.get((a, b), 0) + 1 for a, b in pairs if (a, b) not in both}
+        self._close = close
+        for (a, b), n in close.items():
+            young = objs.hits[b] <= self.cfg.merge_after + self.cfg.confirm_hits + 20
+            if n >= self.cfg.merge_after and young and objs.alive[a] and objs.alive[b] and self._looks_alike(a, b):
+                objs.alive[b] = False
+                objs.alias[b] = a
+                objs.hits[a] += objs.hits[b]
+                log.debug("object %d merged into %d", b, a)
+
+    def _seen_together(self) -> set[tuple[int, int]]:
+        """Object pairs (a < b) each given a detection of the same view this frame: two objects."""
+        ids, views = self._views_now
+        out: set[tuple[int, int]] = set()
+        for v in np.unique(views).tolist():
+            e = np.unique(ids[views == v]).tolist()
+            out.update((a, b) for k, a in enumerate(e) for b in e[k + 1 :])
+        return out
+
+    def _looks_alike(self, a: int, b: int) -> bool:
+        """Whether objects ``a`` and ``b`` pass the appearance gate (True without features)."""
+        feat = self.objects.feat
+        far = appearance_gate(None if feat is None else feat[[a]], feat[[b]] if feat is not None else np.zeros((1, 0)),
+                              self.cfg.appearance_gate)  # fmt: skip
+        return far is None or not bool(far[0, 0])
+
+    def _roots(self) -> np.ndarray:
+        """(N,) the entity each object's rows are reported under (merges followed to the end)."""
+        root = self.objects.alias.copy()
+        for _ in range(len(root)):
+            nxt = root[root]
+            if np.array_equal(nxt, root):
+                break
+            root = nxt
+        return root

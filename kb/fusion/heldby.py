@@ -1,0 +1,160 @@
+"""Held-by rules of the joint fusion: take, carry, put down, who holds what.
+
+:class:`HeldByRules` is mixed into :class:`kb.fusion.joint.JointFusion` (it uses its
+``objects``, ``agents``, ``rig`` and ``cfg``): an object that vanishes where it should be
+visible next to a person becomes held (with occlusion reasoning: a person's box hiding it is
+not a take), a cup seen off every surface next to a person is in that person's hand, unseen
+held objects travel with their holder, a held object keeps its holder while the holder is in
+reach, and a held, unseen object is re-identified where it is put down (``reclaim``).
+"""
+
+from __future__ import annotations
+
+import logging
+
+import numpy as np
+
+from kb.fusion.assignment import resolve_identities
+from kb.fusion.batch import ViewBatch
+from kb.fusion.identity import appearance_gate
+
+log = logging.getLogger(__name__)
+
+__all__ = ["HeldByRules"]
+
+
+class HeldByRules:
+    """Held-by methods of :class:`kb.fusion.joint.JointFusion` (a mixin; no state of its own)."""
+
+    def _sticky(self, ent: np.ndarray, s_pair: np.ndarray, hand: np.ndarray) -> np.ndarray:
+        """A held object stays with its holder while the holder is within ``reach`` of it.
+
+        The pair energy names the agent nearest the proposal; when two people stand close
+        that flips from frame to frame, and a wrong holder drags the object's expected
+        position away (its next detection then goes to another entity). A hand-over is
+        rare (E_ST prices free/held only), so the current holder is kept when it can be.
+        """
+        prev = self.objects.holder[ent]
+        swap = np.flatnonzero((s_pair > 0) & (prev > 0) & (prev != s_pair))
+        if len(swap) == 0:
+            return s_pair
+        d = np.linalg.norm(hand[swap, :2] - self.agents.pos[prev[swap] - 1, :2], axis=1)
+        ok = (d <= self.cfg.reach) & self.agents.alive[prev[swap] - 1]
+        out = s_pair.copy()
+        out[swap[ok]] = prev[swap[ok]]
+        return out
+
+    def _reclaim(self, pairs: np.ndarray, cols: np.ndarray, world: np.ndarray, tolerance: np.ndarray,
+                 feature: np.ndarray) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
+        """Unmatched object proposals that re-identify held, unseen objects (put down).
+
+        A proposal within ``tolerance`` of where a held object was taken from (it was only
+        hidden, or put back), or within ``reach`` of its holder (put down nearby), is that
+        object, now free: matched before any birth. Returns the extended pairs and the
+        proposals still unmatched.
+        """
+        objs = self.objects
+        cand = (objs.holder > 0) & objs.alive
+        cand[pairs[:, 0]] = False
+        idx = np.flatnonzero(cand)
+        if len(idx) == 0 or len(cols) == 0:
+            return pairs, cols
+        w = world[cols]
+        d_origin = np.linalg.norm(objs.origin[idx, None, :2] - w[None, :, :2], axis=2)
+        d_origin[~(d_origin <= tolerance[None, cols])] = np.inf
+        hand = self.agents.pos[objs.holder[idx] - 1]
+        d_hand = np.linalg.norm(hand[:, None, :2] - w[None, :, :2], axis=2)
+        d_hand[~(d_hand <= self.cfg.reach)] = np.inf
+        cost = np.minimum(d_origin, d_hand + self.cfg.reach)
+        far = appearance_gate(None if objs.feat is None else objs.feat[idx], feature[cols], self.cfg.appearance_gate)
+        if far is not None:
+            cost[far] = np.inf
+        result = resolve_identities(cost, 0.0, self.cfg.new_entity_cost)
+        if len(result.pairs) == 0:
+            return pairs, cols
+        ent = idx[result.pairs[:, 0]]
+        objs.holder[ent] = 0
+        objs.origin[ent] = np.nan
+        got = np.column_stack([ent, cols[result.pairs[:, 1]]]).astype(pairs.dtype)
+        rest = np.setdiff1d(np.arange(len(cols)), result.pairs[:, 1])
+        log.debug("held objects %s re-identified where put down", ent)
+        return np.concatenate([pairs, got]), cols[rest]
+
+    def _carry(self, seen: np.ndarray) -> None:
+        """Held objects not seen this frame travel with their holder."""
+        objs, agents = self.objects, self.agents
+        held = objs.holder > 0
+        hand = agents.pos[np.maximum(objs.holder - 1, 0)] if len(agents) else objs.pos
+        carried = held & ~seen
+        objs.pos[carried, :2] = hand[carried, :2]
+        objs.pos[carried, 2] = self.cfg.hand_z
+
+    def _off_surface(self, seen: np.ndarray) -> np.ndarray:
+        """(N,) bool: free objects seen this frame off every support surface, a person within reach.
+
+        A cup does not float: seen where no table, shelf or container is, next to a person,
+        it is in that person's hand (its taker is set to that person).
+        """
+        objs, agents, sf = self.objects, self.agents, self.cfg.surfaces
+        pos = objs.pos
+        on = ((pos[:, None, 0] >= sf[None, :, 0]) & (pos[:, None, 0] <= sf[None, :, 2])
+              & (pos[:, None, 1] >= sf[None, :, 1]) & (pos[:, None, 1] <= sf[None, :, 3])
+              & (np.abs(pos[:, None, 2] - sf[None, :, 4]) < 0.05)).any(axis=1)  # fmt: skip
+        dist = np.linalg.norm(pos[:, None, :2] - agents.pos[None, :, :2], axis=2)
+        dist[:, ~agents.alive] = np.inf
+        near = dist.min(axis=1) <= self.cfg.reach
+        out = seen & ~on & near & (objs.holder == 0) & objs.alive
+        objs.taker[out] = dist[out].argmin(axis=1) + 1
+        return out
+
+    def _in_clear_view(self, agents: ViewBatch) -> np.ndarray:
+        """(N,) bool: each object projects into some view where no person's box covers it.
+
+        A person's box is approximated from its proposal's ground point and height (width
+        ``occluder_width`` x height): an object behind it is hidden, not gone.
+        """
+        pos = self.objects.pos
+        vis = self.rig.visible(pos)  # (V, N)
+        if not self.cfg.occlusion or len(agents) == 0 or len(pos) == 0:
+            return vis.any(axis=0)
+        uvw = self.rig.P[:, :, :3] @ pos.T + self.rig.P[:, :, 3:]  # (V, 3, N)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            uv = uvw[:, :2] / uvw[:, 2:3]  # (V, 2, N)
+        p_uv = uv[agents.view]  # (A, 2, N): each person against the objects in its own view
+        half = (self.cfg.occluder_width / 2 * agents.height)[:, None]
+        cover = ((np.abs(p_uv[:, 0] - agents.uv[:, 0:1]) <= half)
+                 & (p_uv[:, 1] <= agents.uv[:, 1:2]) & (p_uv[:, 1] >= (agents.uv[:, 1] - agents.height)[:, None]))  # fmt: skip
+        hidden = np.zeros_like(vis)
+        np.logical_or.at(hidden, agents.view, cover)
+        return (vis & ~hidden).any(axis=0)
+
+    def _take(self, seen: np.ndarray, clear: np.ndarray) -> None:
+        """An object that vanishes where it should be visible, next to an agent, becomes held.
+
+        The agent within ``reach`` when the object first goes missing is its taker; if the
+        object is still missing ``take_after`` frames later it is held by that agent (a
+        person passing in front of it hides it only briefly).
+        """
+        objs, agents = self.objects, self.agents
+        taker = objs.taker
+        taker[seen | (objs.holder > 0)] = 0
+        objs.clear_miss = np.where(seen | (objs.holder > 0), 0, objs.clear_miss + clear)
+        vanished = (objs.holder == 0) & ~seen & (objs.missing == 1) & objs.alive
+        if len(agents) and vanished.any():
+            vanished &= self.rig.visible(objs.pos).any(axis=0)
+            dist = np.linalg.norm(objs.pos[:, None, :2] - agents.pos[None, :, :2], axis=2)
+            dist[:, ~agents.alive] = np.inf
+            nearest = dist.argmin(axis=1)
+            near = dist[np.arange(len(objs)), nearest] <= self.cfg.reach
+            taker[vanished & near] = nearest[vanished & near] + 1
+        take = (taker > 0) & (objs.missing >= self.cfg.take_after) & (objs.holder == 0)
+        take &= objs.clear_miss >= self.cfg.clear_after
+        if self.cfg.off_surface_held and len(self.cfg.surfaces) and len(agents):
+            take |= self._off_surface(seen)
+        if not take.any():
+            return
+        objs.holder[take] = taker[take]
+        objs.origin[take] = objs.pos[take]
+        objs.pos[take, :2] = agents.pos[taker[take] - 1, :2]
+        objs.pos[take, 2] = self.cfg.hand_z
+        log.debug("objects %s taken by agents %s", np.flatnonzero(take), taker[take] - 1)
