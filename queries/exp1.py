@@ -425,92 +425,15 @@ def run_set(scenes, n_scenes: int, n_queries: int, config: FusionConfig,  # type
     return parts
 
 
-def _trackeval_sequence(gt: np.ndarray, tr: np.ndarray) -> dict:
-    """TrackEval's per-sequence dict from (K, 6) rows ``frame, id, x, y, w, h`` (IoU similarity)."""
-    from perception.sim.calibrate import iou
-
-    n_frames = int(max(gt[:, 0].max(initial=-1), tr[:, 0].max(initial=-1))) + 1
-    gid = {v: i for i, v in enumerate(np.unique(gt[:, 1]).tolist())}
-    tid = {v: i for i, v in enumerate(np.unique(tr[:, 1]).tolist())}
-    data: dict = {"num_timesteps": n_frames, "num_gt_ids": len(gid), "num_tracker_ids": len(tid),
-                  "num_gt_dets": len(gt), "num_tracker_dets": len(tr),
-                  "gt_ids": [], "tracker_ids": [], "similarity_scores": []}  # fmt: skip
-    gb = np.searchsorted(gt[:, 0], np.arange(n_frames + 1))
-    tb = np.searchsorted(tr[:, 0], np.arange(n_frames + 1))
-    for f in range(n_frames):
-        g, r = gt[gb[f] : gb[f + 1]], tr[tb[f] : tb[f + 1]]
-        data["gt_ids"].append(np.array([gid[v] for v in g[:, 1].tolist()], dtype=int))
-        data["tracker_ids"].append(np.array([tid[v] for v in r[:, 1].tolist()], dtype=int))
-        data["similarity_scores"].append(
-            iou(g[:, None, 2:6], r[None, :, 2:6]).reshape(len(g), len(r))
-        )
-    return data
-
-
 def mot_metrics(scene, res: FusionResult) -> dict[str, dict[str, float]]:  # type: ignore[no-untyped-def]
-    """MOTA and IDF1 (TrackEval, IoU 0.5) of the objects per view and for global identities.
+    """MOTA / IDF1 / IDSW per view and global: :func:`queries.exp1_mot.mot_metrics`."""
+    from queries.exp1_mot import mot_metrics as metrics
 
-    Ground truth of view ``v``: every object box with ``obj_reason == VISIBLE``; tracks: the
-    detections the fusion assigned to confirmed joint entities, with the entity as id.
-    "global" concatenates the views (frame ``v * T + t``), so one id must hold across views.
-    Raises :class:`kb.errors.BeliefKBError` when TrackEval is not installed.
-    """
-    import contextlib
-    import io
-
-    from kb.errors import BeliefKBError
-
-    try:
-        with contextlib.redirect_stdout(io.StringIO()):
-            from trackeval.metrics import CLEAR, Identity
-    except ImportError as err:
-        raise BeliefKBError(
-            "mot metrics: TrackEval is not installed; `pip install --no-deps trackeval`"
-        ) from err
-    ix, T = _Index(scene, res), scene.n_frames
-    gts, trs = [], []
-    for v, vt in enumerate(scene.truths):
-        t, o = np.nonzero(vt.obj_reason == VISIBLE)
-        gts.append(np.column_stack([t + v * T, o, vt.obj_box[t, o]]).astype(np.float64))
-        m = ix.view == v
-        trs.append(
-            np.column_stack([ix.frame[m] + v * T, ix.entity[m], ix.box[m]]).astype(np.float64)
-        )
-    out: dict[str, dict[str, float]] = {}
-    for name, g, r in [*((str(v), gts[v], trs[v]) for v in range(len(gts))),
-                       ("global", np.concatenate(gts), np.concatenate(trs))]:  # fmt: skip
-        g, r = g[np.argsort(g[:, 0], kind="stable")], r[np.argsort(r[:, 0], kind="stable")]
-        with contextlib.redirect_stdout(io.StringIO()):
-            data = _trackeval_sequence(g, r)
-            clear = CLEAR({"PRINT_CONFIG": False}).eval_sequence(data)
-            ident = Identity({"PRINT_CONFIG": False}).eval_sequence(data)
-        out[name] = {
-            "MOTA": float(clear["MOTA"]),
-            "IDF1": float(ident["IDF1"]),
-            "IDSW": int(clear["IDSW"]),
-        }
-    return out
+    return metrics(scene, res)
 
 
 def training_appearance(scenes):  # type: ignore[no-untyped-def]
-    """:class:`kb.fusion.fit.Appearance` of TRAINING scenes: detection features and true identities.
+    """Training detections' appearance: :func:`queries.exp1_train.training_appearance`."""
+    from queries.exp1_train import training_appearance as appearance
 
-    Objects are identified by their look (kind, colour, material: look-alike cups share an
-    embedding), agents by the person's name; false positives get -1. Reads the ``truth``
-    columns, so pass training scenes only.
-    """
-    from kb.fusion.fit import Appearance
-
-    names: dict[str, int] = {}
-    feats: dict[str, list[np.ndarray]] = {"o": [], "a": []}
-    ids: dict[str, list[np.ndarray]] = {"o": [], "a": []}
-    for scene in scenes:
-        look = [names.setdefault("object:" + "/".join(o.appearance), len(names)) for o in scene.world.objects]
-        person = [names.setdefault("agent:" + a.name, len(names)) for a in scene.world.agents]
-        for key, tables, ident in (("o", scene.objects, look), ("a", scene.poses, person)):
-            table = np.array([*ident, -1], np.int64)  # truth -1 (false positive) -> -1
-            for t in tables:
-                feats[key].append(np.asarray(t.feature, np.float64))
-                ids[key].append(table[np.asarray(t.truth, np.int64)])
-    return Appearance(np.concatenate(feats["o"]), np.concatenate(ids["o"]),
-                      np.concatenate(feats["a"]), np.concatenate(ids["a"]))  # fmt: skip
+    return appearance(scenes)

@@ -98,7 +98,9 @@ def test_mot_metrics_perfect_tracks_and_keys(scene) -> None:  # type: ignore[no-
     vt = scene.truths[0]
     t, o = np.nonzero(vt.obj_reason == exp1.VISIBLE)
     gt = np.column_stack([t, o, vt.obj_box[t, o]]).astype(np.float64)
-    data = exp1._trackeval_sequence(gt, gt.copy())
+    from queries.exp1_mot import _trackeval_sequence
+
+    data = _trackeval_sequence(gt, gt.copy())
     assert CLEAR({"PRINT_CONFIG": False}).eval_sequence(data)["MOTA"] == pytest.approx(1.0)
     assert Identity({"PRINT_CONFIG": False}).eval_sequence(data)["IDF1"] == pytest.approx(1.0)
     res = exp1.fuse_scene(scene, FusionConfig())
