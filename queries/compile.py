@@ -105,7 +105,30 @@ def direct_demand(query: Query, time: int, agents: Sequence[str]) -> str:
     """The demand facts of a direct query at (window-local) ``time``."""
     if not query.chain:
         return f"xq_real({time})."
-    return "\n".join(sorted({f"need({c},{time})." for _, c in chain_choices(query, agents)}))
+    facts = set()
+    for binding, chain in chain_choices(query, agents):
+        key = _key(query.core, binding)
+        facts.add(f"need_key({chain},{key},{time})." if key else f"need({chain},{time}).")
+    return "\n".join(sorted(facts))
+
+
+def _key(core: QTerm, binding: Mapping[str, str]) -> str | None:
+    """The one key a fluent pattern can be about (its object or agent named), or None."""
+    def name(arg: QTerm) -> str | None:
+        if arg.kind == "const":
+            return arg.name
+        return binding.get(arg.name) if arg.kind == "var" else None
+    first = name(core.args[0]) if core.args else None
+    if first is None or not first.isidentifier() or not first[0].islower():
+        return None
+    if core.name in ("at", "held"):
+        return f"loc({first})"
+    if core.name in ("in", "out"):
+        return f"room({first})"
+    second = name(core.args[1]) if len(core.args) > 1 else None
+    if core.name == "val" and second is not None and second.isidentifier() and second[0].islower():
+        return f"val({first},{second})"
+    return None
 
 
 def match_direct(query: Query, time: int, agents: Sequence[str],

@@ -4,7 +4,8 @@
 %            retract/3
 % Reads:     world.lp, perception.lp; communication.lp (heard/4);
 %            optional: init_believes/2 (initial beliefs), need/2 (query demand: chain, time),
-%            need_raw/2 (the same for chains still to normalise), carried/0 (time 0 continues
+%            need_key/3 (demand of one key: chain, key, time), need_raw/2 (need/2 for chains
+%            still to normalise), carried/0 (time 0 continues
 %            an earlier window: init_believes/2 is the whole belief state, no defaults)
 % Constants: none
 % Paper:     Sec. III, Eq. (eqn:mindpg) and the Principle of Inertia; nested chains are our extension
@@ -20,6 +21,7 @@
 % finds the snapshot in force at each time, and believes/3 is read off at demanded times.
 #defined need/2.
 #defined need_raw/2.
+#defined need_key/3.
 #defined carried/0.
 #defined heard/4.
 
@@ -128,16 +130,21 @@ bwhy(C,val(O,K,V),T,peeked(O,T)) :- obs_vals(C,O,T), holds(val(O,K,V),T), not mi
 bwhy(C,F,0,initial) :- init_mid(C,_,F), bv(C,_,F,0), F != unknown.
 
 % --- beliefs at demanded times (queries, the last time point) ------------------------
+% need(C,T) demands every key, need_key(C,K,T) one key (a query about one object or agent).
 % At T in the segment of snapshot J: a key's last change at or before T, else J's value.
 need(N,T) :- need_raw(C,T), norm(C,N).
-want(C,T) :- need(C,T).
-want(C,N) :- chain(C), horizon(N).
+kname(K) :- key(_,K).
+wantk(C,K,T) :- need(C,T), kname(K).
+wantk(C,K,T) :- need_key(C,K,T).
+wantk(C,K,N) :- chain(C), horizon(N), kname(K).
+want(C,T) :- wantk(C,_,T).
 wseg(C,T,J) :- want(C,T), bsnap(C,T,J).
-wlast(C,K,T,S) :- wseg(C,T,J), dkey(C,K,J), S = #max{ S2 : dk(C,K,J,S2), S2 <= T }, S > J.
+wlast(C,K,T,S) :- wantk(C,K,T), wseg(C,T,J), dkey(C,K,J), S = #max{ S2 : dk(C,K,J,S2), S2 <= T }, S > J.
 wchanged(C,K,T) :- wlast(C,K,T,_).
 bat(C,K,V,T) :- wlast(C,K,T,S), bv(C,K,V,S).
-bat(C,K,V,T) :- wseg(C,T,J), bv(C,K,V,J), not wchanged(C,K,T).
+bat(C,K,V,T) :- wantk(C,K,T), wseg(C,T,J), bv(C,K,V,J), not wchanged(C,K,T).
 believes(C,F,T) :- need(C,T), bat(C,_,F,T), F != unknown.
+believes(C,F,T) :- need_key(C,K,T), bat(C,K,F,T), F != unknown.
 
 % --- the state at the last time point, handed to the next window of a long scenario ---
 final_bv(C,K,V) :- horizon(N), bat(C,K,V,N), V != unknown.
