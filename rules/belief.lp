@@ -52,12 +52,12 @@ bsee(C,F,T+1,saw(E,T)) :- all_witness(C,E,T), effect(E,F,T).
 sees_key(C,K,T) :- bsee(C,F,T,_), key(F,K).
 bclear(C,room(A),T+1) :- sees_leave(C,A,T), not sees_key(C,room(A),T+1).
 % --- stage 2: what the chain's last agent was told, unless something was seen ----
-seen_or_cleared(C,K,T) :- sees_key(C,K,T).
-seen_or_cleared(C,room(A),T+1) :- sees_leave(C,A,T).
-bhear(C,F,T+1,Why) :- heard(C,F,T,Why), key(F,K), not seen_or_cleared(C,K,T+1).
+left_seen(C,room(A),T+1) :- sees_leave(C,A,T).
+bhear(C,F,T+1,Why) :- heard(C,F,T,Why), key(F,K), not sees_key(C,K,T+1), not left_seen(C,K,T+1).
 bnew(C,F,T,Why) :- bsee(C,F,T,Why).
 bnew(C,F,T,Why) :- bhear(C,F,T,Why).
-touched(C,K,T) :- bnew(C,F,T,_), key(F,K).
+touched(C,K,T) :- sees_key(C,K,T).
+touched(C,K,T) :- bhear(C,F,T,_), key(F,K).
 touched(C,K,T) :- bclear(C,K,T).
 % Between snapshots a belief changes only by these new values: dk(C,K,J,T) says key K
 % changed at T, in the segment of snapshot J; dlast/4 is its last change there.

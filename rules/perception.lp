@@ -1,7 +1,7 @@
 % perception.lp -- who witnesses each event, and which sites a chain observes when.
 %
 % Defines:   actor/2, acts/3, event_room/3, witnesses/3, leaves/3, sees_leave/3, lookalike/2, look/2,
-%            chain/1, norm/2, chain_agent/2, chain_first/2, chain_last/2, all_witness/3,
+%            chain/1, norm/2, chain_agent/2, chain_first/2, chain_last/2, all_witness/3, all_witness_sub/3,
 %            lookaround/3, obs_site/3, obs_room/3, obs_vals/3, observing/2, content/3
 % Reads:     world.lp; agent/1, object/1, place/1, room/1, in_room/2, open/1, attr/3;
 %            optional: perception_given/0, saw/3, blind/3, query_chain/1, query_raw/1,
@@ -83,19 +83,26 @@ chain_agent(C,A) :- sub(C,c(A,_)).
 chain_first(c(A,R),A) :- chain(c(A,R)).
 chain_last(C,A) :- sub(C,c(A,nil)).
 
-% Every agent of chain C witnessed event E at step T.
-all_witness(C,E,T) :- chain_first(C,A), witnesses(A,E,T), witnesses(B,E,T) : chain_agent(C,B).
+% Every agent of chain C witnessed event E at step T (for every suffix of a chain, from the
+% last agent outwards).
+sub_chain(R) :- sub(_,R).
+all_witness_sub(c(A,nil),E,T) :- sub_chain(c(A,nil)), witnesses(A,E,T).
+all_witness_sub(c(A,R),E,T) :- sub_chain(c(A,R)), R != nil, witnesses(A,E,T), all_witness_sub(R,E,T).
+all_witness(C,E,T) :- chain(C), all_witness_sub(C,E,T).
 
 % The implied exit of an agent entering another room is seen like any event: by default
 % from the room left; `saw`/`blind` facts name it as exit(A,R0).
 default_witness(B,exit(A,R0),T) :- leaves(A,R0,T), room_of(B,R0,T).
 % Every agent of C saw A leave room R0 for another room at step T.
-sees_leave(C,A,T) :- leaves(A,R0,T), chain(C), witnesses(B,exit(A,R0),T) : chain_agent(C,B).
+sees_leave(C,A,T) :- leaves(A,R0,T), all_witness(C,exit(A,R0),T).
 
 % --- observation ------------------------------------------------------------------
 % Look-around: at 0, and after an agent of C enters R with every agent of C then in R.
 arrives(A,R,T+1) :- ok(enter(A,R),T).
-lookaround(C,R,T) :- arrives(A,R,T), chain_agent(C,A), room_of(B,R,T) : chain_agent(C,B).
+arrival(R,T) :- arrives(_,R,T).
+all_in(c(A,nil),R,T) :- sub_chain(c(A,nil)), arrival(R,T), room_of(A,R,T).
+all_in(c(A,C),R,T) :- sub_chain(c(A,C)), C != nil, arrival(R,T), room_of(A,R,T), all_in(C,R,T).
+lookaround(C,R,T) :- arrives(A,R,T), chain_agent(C,A), all_in(C,R,T).
 lookaround(C,R,0) :- not carried, chain_first(C,A), room_of(A,R,0), room_of(B,R,0) : chain_agent(C,B).
 obs_site(C,P,T) :- lookaround(C,R,T), in_room(P,R), open(P).
 obs_site(C,B,T) :- lookaround(C,R,T), room_of(B,R,T).
