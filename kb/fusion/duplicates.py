@@ -64,9 +64,15 @@ class DuplicateRules:
         if self.cfg.merge_held:  # two entities in one hand
             near |= (h[:, None] > 0) & (h[:, None] == h[None, :])
         i, j = np.nonzero(np.triu(near, k=1))
-        pairs = zip(live[i].tolist(), live[j].tolist(), strict=True)
-        both = self._seen_together() if self.cfg.merge_apart else set()
-        close = {(a, b): self._close.get((a, b), 0) + 1 for a, b in pairs if (a, b) not in both}
+        if len(i) == 0:  # no candidate pair: nothing stays close
+            self._close = {}
+            return
+        a_idx, b_idx = live[i], live[j]
+        if self.cfg.merge_apart:
+            apart = ~self._seen_together(a_idx, b_idx)
+            a_idx, b_idx = a_idx[apart], b_idx[apart]
+        pairs = zip(a_idx.tolist(), b_idx.tolist(), strict=True)
+        close = {(a, b): self._close.get((a, b), 0) + 1 for a, b in pairs}
         self._close = close
         for (a, b), n in close.items():
             young = objs.hits[b] <= self.cfg.merge_after + self.cfg.confirm_hits + 20
@@ -76,14 +82,19 @@ class DuplicateRules:
                 objs.hits[a] += objs.hits[b]
                 log.debug("object %d merged into %d", b, a)
 
-    def _seen_together(self) -> set[tuple[int, int]]:
-        """Object pairs (a < b) each given a detection of the same view this frame: two objects."""
+    def _seen_together(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """(P,) bool: objects ``a[p]`` and ``b[p]`` each given a detection of one view this frame.
+
+        Two objects detected in the same view are two objects. ``seen`` (N, V) marks the
+        views that gave each object a detection (``_views_now``); only the candidate pairs
+        are looked up.
+        """
         ids, views = self._views_now
-        out: set[tuple[int, int]] = set()
-        for v in np.unique(views).tolist():
-            e = np.unique(ids[views == v]).tolist()
-            out.update((a, b) for k, a in enumerate(e) for b in e[k + 1 :])
-        return out
+        if len(ids) == 0:
+            return np.zeros(len(a), dtype=bool)
+        seen = np.zeros((len(self.objects), int(views.max()) + 1), dtype=bool)
+        seen[ids, views] = True
+        return np.count_nonzero(seen[a] & seen[b], axis=1) > 0
 
     def _looks_alike(self, a: int, b: int) -> bool:
         """Whether objects ``a`` and ``b`` pass the appearance gate (True without features)."""

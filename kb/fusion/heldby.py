@@ -83,10 +83,11 @@ class HeldByRules:
     def _carry(self, seen: np.ndarray) -> None:
         """Held objects not seen this frame travel with their holder."""
         objs, agents = self.objects, self.agents
-        held = objs.holder > 0
-        hand = agents.pos[np.maximum(objs.holder - 1, 0)] if len(agents) else objs.pos
-        carried = held & ~seen
-        objs.pos[carried, :2] = hand[carried, :2]
+        carried = np.flatnonzero((objs.holder > 0) & ~seen)
+        if len(carried) == 0:
+            return
+        hand = agents.pos[objs.holder[carried] - 1] if len(agents) else objs.pos[carried]
+        objs.pos[carried, :2] = hand[:, :2]
         objs.pos[carried, 2] = self.cfg.hand_z
 
     def _off_surface(self, seen: np.ndarray) -> np.ndarray:
@@ -113,35 +114,38 @@ class HeldByRules:
         A person's box is approximated from its proposal's ground point and height (width
         ``occluder_width`` x height): an object behind it is hidden, not gone.
         """
+        return self._clear_and_visible(agents)[0]
+
+    def _clear_and_visible(self, agents: ViewBatch) -> tuple[np.ndarray, np.ndarray]:
+        """(N,) bool :meth:`_in_clear_view`, and (N,) bool: in some view at all (one projection)."""
         pos = self.objects.pos
-        vis = self.rig.visible(pos)  # (V, N)
+        uv, vis = self.rig.project(pos)  # (V, 2, N), (V, N)
+        in_view = np.count_nonzero(vis, axis=0) > 0
         if not self.cfg.occlusion or len(agents) == 0 or len(pos) == 0:
-            return vis.any(axis=0)
-        uvw = self.rig.P[:, :, :3] @ pos.T + self.rig.P[:, :, 3:]  # (V, 3, N)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            uv = uvw[:, :2] / uvw[:, 2:3]  # (V, 2, N)
+            return in_view, in_view
         p_uv = uv[agents.view]  # (A, 2, N): each person against the objects in its own view
         half = (self.cfg.occluder_width / 2 * agents.height)[:, None]
         cover = ((np.abs(p_uv[:, 0] - agents.uv[:, 0:1]) <= half)
                  & (p_uv[:, 1] <= agents.uv[:, 1:2]) & (p_uv[:, 1] >= (agents.uv[:, 1] - agents.height)[:, None]))  # fmt: skip
         hidden = np.zeros_like(vis)
         np.logical_or.at(hidden, agents.view, cover)
-        return (vis & ~hidden).any(axis=0)
+        return np.count_nonzero(vis & ~hidden, axis=0) > 0, in_view
 
-    def _take(self, seen: np.ndarray, clear: np.ndarray) -> None:
+    def _take(self, seen: np.ndarray, clear: np.ndarray, in_view: np.ndarray | None = None) -> None:
         """An object that vanishes where it should be visible, next to an agent, becomes held.
 
         The agent within ``reach`` when the object first goes missing is its taker; if the
         object is still missing ``take_after`` frames later it is held by that agent (a
-        person passing in front of it hides it only briefly).
+        person passing in front of it hides it only briefly). ``in_view`` (N,) bool: each
+        object projects into some view (computed here when None).
         """
         objs, agents = self.objects, self.agents
         taker = objs.taker
         taker[seen | (objs.holder > 0)] = 0
         objs.clear_miss = np.where(seen | (objs.holder > 0), 0, objs.clear_miss + clear)
         vanished = (objs.holder == 0) & ~seen & (objs.missing == 1) & objs.alive
-        if len(agents) and vanished.any():
-            vanished &= self.rig.visible(objs.pos).any(axis=0)
+        if len(agents) and np.count_nonzero(vanished):
+            vanished &= self.rig.visible(objs.pos).any(axis=0) if in_view is None else in_view
             dist = np.linalg.norm(objs.pos[:, None, :2] - agents.pos[None, :, :2], axis=2)
             dist[:, ~agents.alive] = np.inf
             nearest = dist.argmin(axis=1)
@@ -151,7 +155,7 @@ class HeldByRules:
         take &= objs.clear_miss >= self.cfg.clear_after
         if self.cfg.off_surface_held and len(self.cfg.surfaces) and len(agents):
             take |= self._off_surface(seen)
-        if not take.any():
+        if not np.count_nonzero(take):
             return
         objs.holder[take] = taker[take]
         objs.origin[take] = objs.pos[take]

@@ -143,7 +143,7 @@ class JointFusion(HeldByRules, DuplicateRules):
         self._assign(frame, agents, 1, kappa_prev)
         seen = self._assign(frame, objects, 0, kappa_prev)
         self._carry(seen)
-        self._take(seen, self._in_clear_view(agents))
+        self._take(seen, *self._clear_and_visible(agents))
         if self.cfg.merge_dist > 0:
             self._merge()
         live = np.flatnonzero(self.objects.alive)
@@ -161,13 +161,15 @@ class JointFusion(HeldByRules, DuplicateRules):
         if kind:
             cost, world, new, tolerance = agent_cost(inputs, self.cfg)
             state = world_held = None
+            far = appearance_gate(ents.feat, batch.feature, self.cfg.agent_appearance_gate)
         else:
             oc = object_cost(inputs, self.cfg)
             cost, world, new, tolerance = oc.cost, oc.world_free, oc.new, oc.tolerance
             state, world_held = oc.state, oc.world_held
+            # E_A as computed for the cost: appearance_gate's mask without a second cdist
+            gate = self.cfg.appearance_gate
+            far = None if oc.appearance is None or gate <= 0 else oc.appearance > gate
         cost[~ents.alive] = np.inf
-        gate = self.cfg.agent_appearance_gate if kind else self.cfg.appearance_gate
-        far = appearance_gate(ents.feat, batch.feature, gate)
         if far is not None:
             cost[far] = np.inf
         visible = self.rig.visible(ents.pos).T & ((ents.holder == 0) & ents.alive)[:, None]
@@ -253,6 +255,8 @@ class JointFusion(HeldByRules, DuplicateRules):
     ):
         """Entity of each unmatched proposal: one born in an earlier view of this frame, or new."""
         out = np.zeros(len(cols), dtype=np.int64)
+        if len(cols) == 0:
+            return out
         first = len(ents)
         for v in np.unique(batch.view[cols]).tolist():
             sel = np.flatnonzero(batch.view[cols] == v)
@@ -279,12 +283,13 @@ class JointFusion(HeldByRules, DuplicateRules):
         """Average positions and mean-pool features over views; returns the (N,) seen mask."""
         count = np.bincount(ids, minlength=len(ents)).astype(np.float64)
         seen = count > 0
-        total = np.zeros((len(ents), 3))
-        np.add.at(total, ids, pos)
+        # per column, the same additions in the same order as np.add.at(total, ids, pos)
+        total = np.column_stack([np.bincount(ids, weights=pos[:, k], minlength=len(ents)) for k in range(3)])
         mean = total / np.maximum(count, 1.0)[:, None]
         if ents is self.objects and self.cfg.view_spread > 0 and len(ids):
             mean = self._consistent(ids, pos, mean)
-        ents.pos[seen] = mean[seen]
+        idx = np.flatnonzero(seen)
+        ents.pos[idx] = mean[idx]
         if ents.feat is not None and ents.feat.shape[1] and len(ids):
             pooled = np.zeros_like(ents.feat)
             np.add.at(pooled, ids, feat)
