@@ -18,6 +18,7 @@ The ``truth`` columns of the simulator's tables are used only here, never by the
 
 from __future__ import annotations
 
+import importlib
 import logging
 import resource
 import time
@@ -161,6 +162,9 @@ def fit_transitions(
 def run_sim_fusion(seed: int, frames: int, views: int, config: FusionConfig | None = None) -> dict:
     """Simulate a random scene (not timed), fuse it (timed) and score it.
 
+    Only the fusion loop is timed, after one warm-up frame and after loading the solvers
+    scipy imports lazily (as :func:`queries.bench_fusion.run_fusion_bench` does).
+
     ``config`` defaults to :class:`FusionConfig` with the scene's place map; E_ST stays
     at its neutral default unless ``config`` carries fitted probabilities.
     """
@@ -174,6 +178,9 @@ def run_sim_fusion(seed: int, frames: int, views: int, config: FusionConfig | No
     cfg = replace(config or FusionConfig(), surfaces=surfaces_of(scene.world))
     n_attr = 2
     JointFusion(scene.world.cameras, cfg, n_attr).step_batch(0, *batches[0])  # warm-up
+    # solvers scipy loads lazily at the first assignment solve: not inside the timed loop
+    importlib.import_module("scipy.optimize")
+    importlib.import_module("scipy.sparse.csgraph")
     fusion = JointFusion(scene.world.cameras, cfg, n_attr)
     start, cpu_start = time.perf_counter(), time.process_time()
     for t, (objects, agents) in enumerate(batches):
