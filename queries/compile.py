@@ -17,10 +17,10 @@ import clingo
 
 from kb.errors import QuerySyntaxError
 from kb.facts import chain_term, symbol_to_value
-from queries.language import FLUENTS, QTerm, Query
+from queries.language import FLUENTS, QTerm, Query, split_believes
 
 __all__ = ["EXPLAIN_RULES", "SHOW_ANSWERS", "SHOW_DIRECT", "SHOW_EXPLAIN", "chain_choices", "compile_parts",
-           "compile_query", "direct_demand", "is_direct", "match_direct", "query_chains"]
+           "compile_query", "direct_demand", "is_direct", "match_direct", "plain", "query_chains"]
 
 SHOW_ANSWERS = "#show answer/2. #show failed/3."
 #: What direct queries are answered from (beliefs exist only where demanded).
@@ -78,14 +78,18 @@ def query_chains(query: Query, agents: Sequence[str] = ()) -> str:
 
 def is_direct(query: Query) -> bool:
     """A fluent query, believed or real: answered by :func:`match_direct`."""
-    return query.core.kind == "fn" and query.core.name in FLUENTS
+    core = query.core
+    return core.kind == "fn" and core.name in FLUENTS
 
 
-def chain_choices(query: Query, agents: Sequence[str]) -> list[tuple[dict[str, str], str]]:
+def chain_choices(query: Query, agents: Sequence[str],
+                  chain_terms: tuple[QTerm, ...] | None = None) -> list[tuple[dict[str, str], str]]:
     """Each assignment of the chain's variables to agents, with the chain term it names
-    (a believer repeated in a row counts once: [a,a] is [a])."""
+    (a believer repeated in a row counts once: [a,a] is [a]); ``chain_terms``: the
+    query's chain, if already split off."""
+    chain_terms = query.chain if chain_terms is None else chain_terms
     names: list[str] = []
-    for i, a in enumerate(query.chain):
+    for i, a in enumerate(chain_terms):
         if a.kind == "var":
             names.append(a.name if not a.name.startswith("_") else f"_{i}")
     distinct = list(dict.fromkeys(names))
@@ -93,7 +97,7 @@ def chain_choices(query: Query, agents: Sequence[str]) -> list[tuple[dict[str, s
     for values in product(agents, repeat=len(distinct)):
         binding = dict(zip(distinct, values, strict=True))
         chain: list[str] = []
-        for i, a in enumerate(query.chain):
+        for i, a in enumerate(chain_terms):
             name = a.name if a.kind == "const" else binding[a.name if not a.name.startswith("_") else f"_{i}"]
             if not chain or chain[-1] != name:
                 chain.append(name)
@@ -103,11 +107,12 @@ def chain_choices(query: Query, agents: Sequence[str]) -> list[tuple[dict[str, s
 
 def direct_demand(query: Query, time: int, agents: Sequence[str]) -> str:
     """The demand facts of a direct query at (window-local) ``time``."""
-    if not query.chain:
+    chain_terms, core = split_believes(query.term)
+    if not chain_terms:
         return f"xq_real({time})."
     facts = set()
-    for binding, chain in chain_choices(query, agents):
-        key = _key(query.core, binding)
+    for binding, chain in chain_choices(query, agents, chain_terms):
+        key = _key(core, binding)
         facts.add(f"need_key({chain},{key},{time})." if key else f"need({chain},{time}).")
     return "\n".join(sorted(facts))
 
@@ -131,27 +136,69 @@ def _key(core: QTerm, binding: Mapping[str, str]) -> str | None:
     return None
 
 
+Plain = str | tuple[str, ...] | clingo.Symbol
+
+
+def plain(sym: clingo.Symbol) -> Plain:
+    """A shown fluent (or any symbol) in a form cheap to match: its text for a constant,
+    ``(name, arg, ...)`` for a term of constants; the symbol itself otherwise (nested
+    terms, strings)."""
+    text = str(sym)
+    if '"' in text:
+        return sym
+    start = text.find("(")
+    if start < 0:
+        return text
+    inner = text[start + 1:-1]
+    if start == 0 or "(" in inner:
+        return sym
+    return (text[:start], *inner.split(","))
+
+
 def match_direct(query: Query, time: int, agents: Sequence[str],
-                 beliefs: Mapping[tuple[str, int], Iterable[clingo.Symbol]],
-                 real: Mapping[int, Iterable[clingo.Symbol]]) -> set[tuple[str, ...]]:
+                 beliefs: Mapping[tuple[str, int], Iterable[Plain]],
+                 real: Mapping[int, Iterable[Plain]]) -> set[tuple[str, ...]]:
     """The answer rows of a direct query: its variables' values, in order, for every
     believed (``beliefs``: fluents by chain term and time) or real (``real``: by time)
-    fluent that matches its core."""
+    fluent that matches its core (fluents as given by :func:`plain`)."""
     rows: set[tuple[str, ...]] = set()
-    if query.chain:
-        cases = [(b, beliefs.get((c, time), ())) for b, c in chain_choices(query, agents)]
+    chain, core = split_believes(query.term)
+    if chain:
+        cases = [(b, beliefs.get((c, time), ())) for b, c in chain_choices(query, agents, chain)]
     else:
         cases = [({}, real.get(time, ()))]
     for binding, fluents in cases:
-        for sym in fluents:
-            got = _unify(query.core, sym, binding)
+        for value in fluents:
+            got = _unify(core, value, binding)
             if got is not None:
                 rows.add(tuple(got[v] for v in query.variables))
     return rows
 
 
-def _unify(term: QTerm, sym: clingo.Symbol, bound: dict[str, str]) -> dict[str, str] | None:
-    """``bound`` extended so that ``term`` matches ``sym``, or None."""
+def _unify(term: QTerm, value: Plain, bound: dict[str, str]) -> dict[str, str] | None:
+    """``bound`` extended so that ``term`` matches ``value``, or None."""
+    if isinstance(value, clingo.Symbol):
+        return _unify_symbol(term, value, bound)
+    if term.kind == "var":
+        if term.name.startswith("_"):
+            return bound
+        text = value if isinstance(value, str) else f"{value[0]}({','.join(value[1:])})"
+        if term.name in bound:
+            return bound if bound[term.name] == text else None
+        return {**bound, term.name: text}
+    if term.kind == "const":
+        return bound if value == term.name else None
+    if isinstance(value, str) or value[0] != term.name or len(value) != len(term.args) + 1:
+        return None
+    for arg, sub in zip(term.args, value[1:], strict=True):
+        got = _unify(arg, sub, bound)
+        if got is None:
+            return None
+        bound = got
+    return bound
+
+
+def _unify_symbol(term: QTerm, sym: clingo.Symbol, bound: dict[str, str]) -> dict[str, str] | None:
     if term.kind == "var":
         if term.name.startswith("_"):
             return bound
@@ -164,7 +211,7 @@ def _unify(term: QTerm, sym: clingo.Symbol, bound: dict[str, str]) -> dict[str, 
     if sym.type != clingo.SymbolType.Function or sym.name != term.name or len(sym.arguments) != len(term.args):
         return None
     for arg, sub in zip(term.args, sym.arguments, strict=True):
-        got = _unify(arg, sub, bound)
+        got = _unify_symbol(arg, sub, bound)
         if got is None:
             return None
         bound = got

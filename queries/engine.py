@@ -22,7 +22,7 @@ from kb.model import ObjectSpec, Scenario
 from kb.persist import read_kb_file, write_kb_file
 from kb.scenario import load_scenario, validate
 from queries.compile import (EXPLAIN_RULES, SHOW_ANSWERS, SHOW_DIRECT, SHOW_EXPLAIN, compile_parts, direct_demand,
-                             is_direct, match_direct, query_chains)
+                             is_direct, match_direct, plain, Plain, query_chains)
 from queries.explain import Explanation, explain_answer
 from queries.language import Query, check_query, parse_query
 from rules.loader import RuleFile, core_rules, load_rule_file, parse_rule_text
@@ -175,18 +175,20 @@ class KB:
     def _collect(self, result: SolveResult, parsed: list[Query], times: list[int], mine: list[int],
                  start: int, explain: bool, out: list[list[Answer]]) -> None:
         rows: dict[int, set[tuple[str, ...]]] = {i: set() for i in mine}
-        beliefs: dict[tuple[str, int], list[clingo.Symbol]] = {}
-        real: dict[int, list[clingo.Symbol]] = {}
+        beliefs: dict[tuple[str, int], list[Plain]] = {}
+        real: dict[int, list[Plain]] = {}
         for atom in result.atoms:
-            if atom.name == "believes" and len(atom.arguments) == 3:
-                chain, fluent, when = atom.arguments
-                beliefs.setdefault((str(chain), when.number), []).append(fluent)
-            elif atom.name == "holds" and len(atom.arguments) == 2:
-                real.setdefault(atom.arguments[1].number, []).append(atom.arguments[0])
-            elif atom.name == "answer":
+            name = atom.name
+            if name == "believes" or name == "holds":
+                args = atom.arguments
+                if name == "believes" and len(args) == 3:
+                    beliefs.setdefault((str(args[0]), args[2].number), []).append(plain(args[1]))
+                elif name == "holds" and len(args) == 2:
+                    real.setdefault(args[1].number, []).append(plain(args[0]))
+            elif name == "answer":
                 index, binding = atom.arguments
                 rows[index.number].add(tuple(symbol_to_value(v) for v in binding.arguments))
-            elif atom.name == "failed":
+            elif name == "failed":
                 event, step, why = atom.arguments
                 self.failures.append((str(event), step.number + start, str(why)))
         for i in mine:

@@ -122,9 +122,64 @@ _VARIABLE = re.compile(r'"(?:[^"\\]|\\.)*"|\b([A-Z_][A-Za-z0-9_\']*)')
 _MARK = "?var:"
 
 
+_SIMPLE = re.compile(r"\s*(?:([a-z][A-Za-z0-9_]*)|([A-Z_][A-Za-z0-9_']*)|(0|[1-9][0-9]{0,8})|([(),]))")
+
+
+def _simple_term(body: str) -> QTerm | None:
+    """Read a term of plain names, variables, small numbers and parentheses directly;
+    None for anything else (clingo's parser then reads it)."""
+    tokens: list[tuple[str, str]] = []
+    pos, end = 0, len(body.rstrip())
+    while pos < end:
+        m = _SIMPLE.match(body, pos)
+        if m is None:
+            return None
+        kind = "name" if m.group(1) else "var" if m.group(2) else "num" if m.group(3) else m.group(4)
+        tokens.append((kind, m.group(m.lastindex or 0)))
+        pos = m.end()
+    if any(v == "not" for k, v in tokens if k == "name"):
+        return None
+    at = 0
+
+    def term() -> QTerm | None:
+        nonlocal at
+        if at >= len(tokens):
+            return None
+        kind, text = tokens[at]
+        at += 1
+        if kind == "var":
+            return QTerm("var", text)
+        if kind == "num":
+            return QTerm("const", text)
+        if kind != "name":
+            return None
+        if at < len(tokens) and tokens[at][0] == "(":
+            at += 1
+            args = []
+            while True:
+                arg = term()
+                if arg is None or at >= len(tokens):
+                    return None
+                args.append(arg)
+                sep = tokens[at][0]
+                at += 1
+                if sep == ")":
+                    return QTerm("fn", text, tuple(args))
+                if sep != ",":
+                    return None
+        return QTerm("const", text)
+
+    out = term()
+    return out if out is not None and at == len(tokens) else None
+
+
 def _fast_term(body: str) -> QTerm | None:
-    """Read a well-formed query term through clingo's term parser (variables as marked
-    strings); None when that parser refuses it, and the AST path reports the error."""
+    """Read a well-formed query term directly (:func:`_simple_term`) or through clingo's term
+    parser (variables as marked strings); None when both refuse it, and the AST path
+    reports the error."""
+    simple = _simple_term(body)
+    if simple is not None:
+        return simple
     def mark(m: re.Match[str]) -> str:
         return f'"{_MARK}{m.group(1)}"' if m.group(1) else m.group(0)
 
