@@ -94,7 +94,7 @@ class DuplicateRules:
             return np.zeros(len(a), dtype=bool)
         seen = np.zeros((len(self.objects), int(views.max()) + 1), dtype=bool)
         seen[ids, views] = True
-        return np.count_nonzero(seen[a] & seen[b], axis=1) > 0
+        return (seen[a] & seen[b]).any(axis=1)
 
     def _looks_alike(self, a: int, b: int) -> bool:
         """Whether objects ``a`` and ``b`` pass the appearance gate (True without features)."""

@@ -120,7 +120,7 @@ class HeldByRules:
         """(N,) bool :meth:`_in_clear_view`, and (N,) bool: in some view at all (one projection)."""
         pos = self.objects.pos
         uv, vis = self.rig.project(pos)  # (V, 2, N), (V, N)
-        in_view = np.count_nonzero(vis, axis=0) > 0
+        in_view = vis.any(axis=0)
         if not self.cfg.occlusion or len(agents) == 0 or len(pos) == 0:
             return in_view, in_view
         p_uv = uv[agents.view]  # (A, 2, N): each person against the objects in its own view
@@ -129,7 +129,7 @@ class HeldByRules:
                  & (p_uv[:, 1] <= agents.uv[:, 1:2]) & (p_uv[:, 1] >= (agents.uv[:, 1] - agents.height)[:, None]))  # fmt: skip
         hidden = np.zeros_like(vis)
         np.logical_or.at(hidden, agents.view, cover)
-        return np.count_nonzero(vis & ~hidden, axis=0) > 0, in_view
+        return (vis & ~hidden).any(axis=0), in_view
 
     def _take(self, seen: np.ndarray, clear: np.ndarray, in_view: np.ndarray | None = None) -> None:
         """An object that vanishes where it should be visible, next to an agent, becomes held.

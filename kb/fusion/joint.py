@@ -283,13 +283,12 @@ class JointFusion(HeldByRules, DuplicateRules):
         """Average positions and mean-pool features over views; returns the (N,) seen mask."""
         count = np.bincount(ids, minlength=len(ents)).astype(np.float64)
         seen = count > 0
-        # per column, the same additions in the same order as np.add.at(total, ids, pos)
-        total = np.column_stack([np.bincount(ids, weights=pos[:, k], minlength=len(ents)) for k in range(3)])
+        total = np.zeros((len(ents), 3))
+        np.add.at(total, ids, pos)
         mean = total / np.maximum(count, 1.0)[:, None]
         if ents is self.objects and self.cfg.view_spread > 0 and len(ids):
             mean = self._consistent(ids, pos, mean)
-        idx = np.flatnonzero(seen)
-        ents.pos[idx] = mean[idx]
+        ents.pos[seen] = mean[seen]
         if ents.feat is not None and ents.feat.shape[1] and len(ids):
             pooled = np.zeros_like(ents.feat)
             np.add.at(pooled, ids, feat)
