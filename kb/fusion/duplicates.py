@@ -58,12 +58,7 @@ class DuplicateRules:
         """
         objs = self.objects
         live = np.flatnonzero(objs.alive & (objs.hits >= self.cfg.confirm_hits))
-        d = np.linalg.norm(objs.pos[live, None, :] - objs.pos[None, live, :], axis=2)
-        h = objs.holder[live]
-        near = (d < self.cfg.merge_dist) & (h[:, None] == 0) & (h[None, :] == 0)
-        if self.cfg.merge_held:  # two entities in one hand
-            near |= (h[:, None] > 0) & (h[:, None] == h[None, :])
-        i, j = np.nonzero(np.triu(near, k=1))
+        i, j = self._near_pairs(live)
         if len(i) == 0:  # no candidate pair: nothing stays close
             self._close = {}
             return
@@ -81,6 +76,25 @@ class DuplicateRules:
                 objs.alias[b] = a
                 objs.hits[a] += objs.hits[b]
                 log.debug("object %d merged into %d", b, a)
+
+    def _near_pairs(self, live: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(P,), (P,) indices into ``live`` (i < j, in ``np.nonzero`` order) of merge candidates.
+
+        Pairs closer than ``merge_dist`` (metres) and both free, or (``merge_held``) held by
+        the same agent. Only pairs less than 2 ``merge_dist`` apart along x and along y get
+        their exact distance (the same norm as of all pairs: a pair farther apart along one
+        axis is farther than ``merge_dist``), so the cost is (N, N) comparisons, not norms.
+        """
+        pos, h, md = self.objects.pos[live], self.objects.holder[live], self.cfg.merge_dist
+        x, y, free = pos[:, 0], pos[:, 1], h == 0
+        box = (np.abs(x[:, None] - x[None, :]) < 2 * md) & (np.abs(y[:, None] - y[None, :]) < 2 * md)
+        ci, cj = np.nonzero(box & free[:, None] & free[None, :])
+        close = np.linalg.norm(pos[ci] - pos[cj], axis=1) < md
+        near = np.zeros((len(live), len(live)), dtype=bool)
+        near[ci[close], cj[close]] = True
+        if self.cfg.merge_held:  # two entities in one hand
+            near |= (h[:, None] > 0) & (h[:, None] == h[None, :])
+        return np.nonzero(np.triu(near, k=1))
 
     def _seen_together(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         """(P,) bool: objects ``a[p]`` and ``b[p]`` each given a detection of one view this frame.
