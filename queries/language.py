@@ -118,11 +118,12 @@ def _convert(node: cast.AST, text: str) -> QTerm:
         "a query is a term of names, variables and nested terms, e.g. believes(sally, at(marble, P))")
 
 
-_VARIABLE = re.compile(r'"(?:[^"\\]|\\.)*"|\b([A-Z_][A-Za-z0-9_\']*)')
+_VARIABLE = re.compile(r'"(?:[^"\\]|\\.)*"|\b(_*[A-Z][A-Za-z0-9_\']*|_(?![A-Za-z0-9_\']))')
 _MARK = "?var:"
 
 
-_SIMPLE = re.compile(r"\s*(?:([a-z][A-Za-z0-9_]*)|([A-Z_][A-Za-z0-9_']*)|(0|[1-9][0-9]{0,8})|([(),]))")
+_SIMPLE = re.compile(
+    r"\s*(?:([a-z][A-Za-z0-9_]*)|(_*[A-Z][A-Za-z0-9_']*|_(?![A-Za-z0-9_']))|(0|[1-9][0-9]{0,8})|([(),]))")
 
 
 def _simple_term(body: str) -> QTerm | None:
