@@ -120,6 +120,8 @@ def _convert(node: cast.AST, text: str) -> QTerm:
 
 _VARIABLE = re.compile(r'"(?:[^"\\]|\\.)*"|\b(_*[A-Z][A-Za-z0-9_\']*|_(?![A-Za-z0-9_\']))')
 _MARK = "?var:"
+_STRING = re.compile(r'"(?:[^"\\]|\\.)*"')
+_KEYWORD = re.compile(r"\bnot\b")
 
 
 _SIMPLE = re.compile(
@@ -181,6 +183,9 @@ def _fast_term(body: str) -> QTerm | None:
     simple = _simple_term(body)
     if simple is not None:
         return simple
+    if _KEYWORD.search(_STRING.sub("", body)):
+        return None  # clingo's term parser reads `not` as a name; its program parser does not
+
     def mark(m: re.Match[str]) -> str:
         return f'"{_MARK}{m.group(1)}"' if m.group(1) else m.group(0)
 
@@ -197,8 +202,8 @@ def _from_symbol(sym: clingo.Symbol) -> QTerm | None:
         return QTerm("var", text[len(_MARK):]) if text.startswith(_MARK) else QTerm("const", text)
     if sym.type == clingo.SymbolType.Number:
         return QTerm("const", str(sym.number))
-    if sym.type != clingo.SymbolType.Function or not sym.name:
-        return None  # tuples and the like: leave them to the AST path
+    if sym.type != clingo.SymbolType.Function or not sym.name or sym.negative:
+        return None  # tuples, classical negation and the like: leave them to the AST path
     args = tuple(_from_symbol(a) for a in sym.arguments)
     if any(a is None for a in args):
         return None
@@ -215,9 +220,17 @@ def parse_query(text: str) -> Query:
     body, when = _split_time(text)
     if not body.strip():
         raise QuerySyntaxError("query column 1: empty query; e.g. believes(sally, at(marble, P))")
-    fast = _fast_term(body)
-    if fast is not None and fast.kind == "fn":
-        return Query(text=text.strip(), term=fast, time=when, variables=tuple(fast.variables()))
+    term = _fast_term(body)
+    if term is None or term.kind != "fn":
+        term = _ast_term(body)
+    if term.kind != "fn":
+        raise QuerySyntaxError(
+            f"query column 1: expected a predicate such as at(marble, P), found '{body.strip()}'")
+    return Query(text=text.strip(), term=term, time=when, variables=tuple(term.variables()))
+
+
+def _ast_term(body: str) -> QTerm:
+    """Read ``body`` as one term with clingo's program parser; errors name the column."""
     found: list[cast.AST] = []
     errors: list[str] = []
 
@@ -238,11 +251,7 @@ def parse_query(text: str) -> Query:
     atom = head.atom.symbol
     if len(atom.arguments) != 1:
         raise QuerySyntaxError(f"query column 1: expected one term, found '{body.strip()}'")
-    term = _convert(atom.arguments[0], body)
-    if term.kind != "fn":
-        raise QuerySyntaxError(
-            f"query column 1: expected a predicate such as at(marble, P), found '{body.strip()}'")
-    return Query(text=text.strip(), term=term, time=when, variables=tuple(term.variables()))
+    return _convert(atom.arguments[0], body)
 
 
 def _syntax_message(errors: list[str], body: str) -> str:

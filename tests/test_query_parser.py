@@ -12,33 +12,18 @@ from __future__ import annotations
 import re
 
 import clingo
-import clingo.ast as cast
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from queries.language import _PREFIX, QTerm, _convert, _fast_term, _simple_term
+from kb.errors import QuerySyntaxError
+from queries.language import QTerm, _ast_term, _fast_term, _simple_term
 
 
 def _by_ast(body: str) -> QTerm | None:
-    """The term clingo's AST parser reads from ``body`` (None if it is not one plain term)."""
-    found: list[cast.AST] = []
-
-    def on_stm(stm: cast.AST) -> None:
-        if stm.ast_type == cast.ASTType.Rule:
-            found.append(stm.head)
-
+    """The term clingo's program parser reads from ``body`` (None if it refuses it)."""
     try:
-        cast.parse_string(f"{_PREFIX}{body}).", on_stm, logger=lambda _c, _m: None)
-    except RuntimeError:
-        return None
-    if not found or found[0].ast_type != cast.ASTType.Literal:
-        return None
-    atom = found[0].atom
-    if atom.ast_type != cast.ASTType.SymbolicAtom or len(atom.symbol.arguments) != 1:
-        return None
-    try:
-        return _convert(atom.symbol.arguments[0], body)
-    except Exception:  # unsupported expression: the AST path reports it
+        return _ast_term(body)
+    except QuerySyntaxError:
         return None
 
 
@@ -54,6 +39,7 @@ def _canon(term: QTerm | None) -> QTerm | None:
 NAMES = st.sampled_from(["at", "sally", "marble", "believes", "b1", "x_y", "not", "a'"])
 VARS = st.sampled_from(["P", "A", "_", "_X", "Obj2", "X'"])
 NUMS = st.sampled_from(["0", "3", "42", "007", "-1", "123456789", "1234567890"])
+SIGNS = st.sampled_from(["", "", "-"])
 SPACE = st.sampled_from(["", "", " ", "  ", "\t"])
 
 
@@ -62,7 +48,8 @@ def _terms() -> st.SearchStrategy[str]:
 
     def extend(inner: st.SearchStrategy[str]) -> st.SearchStrategy[str]:
         args = st.lists(st.tuples(SPACE, inner, SPACE), min_size=0, max_size=3)
-        return st.builds(lambda f, a: f + "(" + ",".join(s + t + e for s, t, e in a) + ")", NAMES, args)
+        return st.builds(lambda m, f, a: m + f + "(" + ",".join(s + t + e for s, t, e in a) + ")",
+                         SIGNS, NAMES, args)
 
     return st.recursive(leaf, extend, max_leaves=8)
 
@@ -80,8 +67,21 @@ def test_fast_paths_agree_with_the_ast_parser(body: str) -> None:
     fast = _fast_term(body)
     if fast is not None and reference is not None:
         assert _canon(fast) == reference
+    if fast is not None and reference is None:
+        # only negative numbers (terms the AST path calls unsupported expressions) may differ
+        unsigned = _canon(_by_ast(_NEGATIVE_NUMBER.sub("", body)))
+        assert _canon(_unsigned(fast)) == unsigned, body
     if fast is not None:
         assert all(_CLINGO_VARIABLE.fullmatch(v) for v in _variables(fast)), body
+
+
+_NEGATIVE_NUMBER = re.compile(r"-\s*(?=[0-9])")
+
+
+def _unsigned(term: QTerm) -> QTerm:
+    if term.kind == "const" and term.name.startswith("-"):
+        return QTerm("const", term.name[1:])
+    return QTerm(term.kind, term.name, tuple(_unsigned(a) for a in term.args))
 
 
 _CLINGO_VARIABLE = re.compile(r"_*[A-Z][A-Za-z0-9_']*|_")
@@ -106,6 +106,7 @@ def test_plain_terms_take_the_simple_path() -> None:
 
 
 def test_terms_beyond_the_simple_tokenizer_are_left_to_clingo() -> None:
-    for body in ("at(o, -1)", "val(o, \"k\", V)", "p(a')", "f(not)", "g(())"):
+    for body in ("at(o, -1)", "val(o, \"k\", V)", "p(a')", "f(not)", "g(())", "f(-a(X))"):
         assert _simple_term(body) is None, body
     assert clingo.parse_term("val(o,\"k\",1)").arguments[1].string == "k"
+    assert _fast_term("f(-a(X))") is None  # classical negation is not dropped
