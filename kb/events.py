@@ -6,7 +6,10 @@ per frame, and each object's appearance (majority vote of attribute probabilitie
 :func:`vote_attributes`). :func:`extract_events` turns it into a :class:`kb.model.Scenario`
 with one step per extracted event (``enter``, ``exit``, ``take``, ``put``, ``move``) and keeps
 the frame of each step and a confidence per event (:class:`Extraction`), so the same belief
-rules answer video and stories. Witnessing is left to the rule base's default (co-presence in
+rules answer video and stories. Perceived mutable state (a milk box's ``content``,
+:class:`StateReadings`) is voted per object state run; the first confident vote is the
+object's initial ``val``, and a change of the voted state across a run in which someone
+holds the object is that holder's ``set`` event (a change nobody handled is ignored). Witnessing is left to the rule base's default (co-presence in
 the extracted rooms), which is what the simulator's ground truth uses too.
 """
 
@@ -23,10 +26,27 @@ from kb.model import Event, ObjectSpec, PlaceSpec, Scenario, Term
 
 log = logging.getLogger(__name__)
 
-__all__ = ["Extraction", "ParsedScene", "extract_events", "room_runs", "vote_attributes"]
+__all__ = ["Extraction", "ParsedScene", "StateReadings", "extract_events", "room_runs", "vote_attributes"]
 
 #: Order of events extracted at the same frame: rooms are entered first, left last.
 _ORDER = {"enter": 0, "take": 1, "set": 2, "put": 3, "move": 4, "exit": 5}
+#: A state run's vote counts with at least this many readings and this share for the winner.
+STATE_MIN_READINGS = 5
+STATE_SHARE = 0.6
+
+
+@dataclass(frozen=True, slots=True)
+class StateReadings:
+    """Per-detection readings of one mutable state key of one object.
+
+    ``frame`` (N,) int frames; ``prob`` (N, C) float class probabilities in ``classes``
+    order (a row of zeros is no reading).
+    """
+
+    key: str
+    classes: tuple[str, ...]
+    frame: np.ndarray
+    prob: np.ndarray
 
 
 @dataclass(frozen=True, slots=True)
@@ -50,6 +70,9 @@ class ParsedScene:
         Initial mutable state of objects (e.g. ``{"b01": {"content": "full"}}``), if perceived.
     sets : tuple[tuple[int, str, str, str, str], ...]
         Perceived state changes ``(frame, agent, object, key, value)`` (``set`` events).
+    readings : dict[str, tuple[StateReadings, ...]]
+        Object name -> per-detection state readings, voted per state run (objects in
+        ``states`` keep those instead).
     """
 
     name: str
@@ -61,6 +84,7 @@ class ParsedScene:
     places: dict[str, PlaceSpec]
     states: dict[str, dict[str, str]] = field(default_factory=dict)
     sets: tuple[tuple[int, str, str, str, str], ...] = ()
+    readings: dict[str, tuple[StateReadings, ...]] = field(default_factory=dict)
 
 
 @dataclass(frozen=True, slots=True)
@@ -197,10 +221,55 @@ def _unhold(runs: list[StateRun], i: int, noop_frames: int) -> StateRun:
     return r
 
 
-def _object_events(parsed: ParsedScene, min_frames: int, noop_frames: int) -> tuple[list[Term], list[tuple[int, Term, float]]]:
+def _run_vote(rd: StateReadings, run: StateRun) -> int:
+    """Class index voted by the readings inside ``run`` (arg-max per reading), -1 with
+    fewer than ``STATE_MIN_READINGS`` readings or a winner under ``STATE_SHARE``."""
+    sel = (rd.frame >= run.start) & (rd.frame < run.end)
+    p = np.asarray(rd.prob)[sel]
+    p = p[p.any(axis=1)]
+    if len(p) < STATE_MIN_READINGS:
+        return -1
+    votes = np.bincount(p.argmax(axis=1), minlength=len(rd.classes))
+    best = int(votes.argmax())
+    return best if votes[best] >= STATE_SHARE * len(p) else -1
+
+
+def _state_events(o: str, runs: list[StateRun], readings: Sequence[StateReadings]) -> tuple[dict[str, str], list[tuple[int, Term, float]]]:
+    """Initial state and ``set`` events of object ``o`` from its readings voted per run.
+
+    A voted change from one run to a later one is a ``set`` by the holder of the last held
+    run from the earlier run to the later one, both included: at its last frame (before the
+    put), or at its first frame when the new value is voted on that held run itself; a
+    change with no held run there is ignored (the state stays as voted before).
+    """
+    state: dict[str, str] = {}
+    events: list[tuple[int, Term, float]] = []
+    for rd in readings:
+        known = [(i, v) for i, v in enumerate(_run_vote(rd, r) for r in runs) if v >= 0]
+        if not known:
+            continue
+        last, cur = known[0]
+        state[rd.key] = rd.classes[cur]
+        for i, v in known[1:]:
+            held = [k for k in range(last, i + 1) if runs[k].relation == "held"]
+            if v != cur and not held:
+                log.debug("%s: %s voted %s at frame %d with nobody holding it: ignored", o, rd.key,
+                          rd.classes[v], runs[i].start)
+                continue
+            if v != cur:
+                h = runs[held[-1]]
+                at = h.start if held[-1] == i else max(h.start, h.end - 1)
+                events.append((at, Term("set", (h.value, o, rd.key, rd.classes[v])), 1.0))
+            last, cur = i, v
+    return state, events
+
+
+def _object_events(parsed: ParsedScene, min_frames: int, noop_frames: int
+                   ) -> tuple[list[Term], list[tuple[int, Term, float]], dict[str, dict[str, str]]]:
     names = tuple(parsed.objects)
     init: list[Term] = []
     events: list[tuple[int, Term, float]] = []
+    perceived: dict[str, dict[str, str]] = {}
     by_obj: dict[int, list[StateRun]] = {}
     for r in parsed.runs:
         if r.relation == "at" and r.value == UNKNOWN:
@@ -211,6 +280,10 @@ def _object_events(parsed: ParsedScene, min_frames: int, noop_frames: int) -> tu
         runs = _smooth(sorted(runs, key=lambda r: r.start), min_frames, noop_frames)
         if not runs:
             continue
+        if o not in parsed.states and parsed.readings.get(o):
+            state, s_events = _state_events(o, runs, parsed.readings[o])
+            perceived[o] = state
+            events += s_events
         first = runs[0]
         init.append(Term("held", (o, first.value)) if first.relation == "held" else Term("at", (o, first.value)))
         for prev, cur in zip(runs[:-1], runs[1:], strict=True):
@@ -227,7 +300,7 @@ def _object_events(parsed: ParsedScene, min_frames: int, noop_frames: int) -> tu
                 actor = _nearest_actor(parsed, cur.value, cur.start)
                 if actor is not None:
                     events.append((cur.start, Term("move", (actor, o, cur.value)), 0.5 * conf))
-    return init, events
+    return init, events, perceived
 
 
 def _nearest_actor(parsed: ParsedScene, place: str, frame: int) -> str | None:
@@ -243,16 +316,18 @@ def extract_events(parsed: ParsedScene, min_frames: int = 10, noop_frames: int =
     Object state runs and room runs shorter than ``min_frames`` are treated as tracking
     flicker and merged into their neighbours before events are read off; with
     ``noop_frames``, a held run shorter than that which ends where it began (same place) is
-    dropped too (a take and put back that moved nothing).
+    dropped too (a take and put back that moved nothing). State readings are voted on the
+    smoothed runs (:func:`_state_events`).
     """
     a_init, a_events = _agent_events(parsed, min_frames)
-    o_init, o_events = _object_events(parsed, min_frames, noop_frames)
+    o_init, o_events, perceived = _object_events(parsed, min_frames, noop_frames)
+    states = {**{o: kv for o, kv in perceived.items() if kv}, **parsed.states}
     placed = {str(t.args[0]) for t in o_init}
     s_events = [(f, Term("set", (a, o, k, v)), 1.0) for f, a, o, k, v in parsed.sets if o in placed]
-    o_init += [Term("val", (o, k, v)) for o, kv in parsed.states.items() if o in placed for k, v in kv.items()]
+    o_init += [Term("val", (o, k, v)) for o, kv in states.items() if o in placed for k, v in kv.items()]
     rows = sorted(a_events + o_events + s_events, key=lambda e: (e[0], _ORDER[e[1].name], str(e[1])))
     events = tuple(Event(s, term, f"frame {f}") for s, (f, term, _) in enumerate(rows))
-    objects = {o: ObjectSpec(appearance=dict(attrs), state=dict(parsed.states.get(o, {})))
+    objects = {o: ObjectSpec(appearance=dict(attrs), state=dict(states.get(o, {})))
                for o, attrs in parsed.objects.items() if o in placed}
     scenario = Scenario(
         name=parsed.name, agents=tuple(parsed.agents), rooms=tuple(parsed.rooms),

@@ -23,6 +23,7 @@ from kb.graph import intervals
 from kb.model import PlaceSpec
 from perception.sim.tables import LABELS
 from perception.sim.world import COLOURS, MATERIALS
+from queries.exp2_state import content_readings
 
 log = logging.getLogger(__name__)
 
@@ -58,6 +59,8 @@ BIRTH_FLICKER = 10
 ORIGIN_REACH = 0.5  # metres from the mean of its first HAND_FRAMES held positions
 #: End held runs where the holder's wrists leave the object (queries/exp2_hands.py).
 HANDS = True
+#: Vote the detections' content readings per state run into ``set`` events (queries/exp2_state.py).
+STATES = True
 #: Appearance vocabulary of the voted attributes: detector label as ``kind``.
 CLASSES = {"colour": COLOURS, "material": MATERIALS, "kind": LABELS}
 
@@ -332,9 +335,11 @@ def parse_from_fusion(scene, config: FusionConfig | None = None, reid: bool = RE
     runs = [replace(r, entity=index[names[r.entity]]) for r in runs]
     room = _agent_rooms(scene, res, n_ag)
     ag_keep = [j for j in range(n_ag) if agent_names[j]]
+    readings = {names[e]: (rd,) for e, rd in content_readings(scene.objects, res.assigned).items()
+                if e < n_ent and names[e]} if STATES else {}  # fmt: skip
     parsed = ParsedScene(scene.name, {f"o{e}": votes[e] for e in range(n_ent) if names[e]}, tuple(runs),
                          tuple(agent_names[j] for j in ag_keep), room[:, ag_keep],
-                         tuple(r.name for r in scene.world.rooms), specs)  # fmt: skip
+                         tuple(r.name for r in scene.world.rooms), specs, readings=readings)  # fmt: skip
     log.info("%s: fusion %d objects, %d agents", scene.name, len(obj_names), len(ag_keep))
     return Parse(
         frame=res.frame[keep], entity=res.entity[keep], position=res.position[keep], holder=holder[keep],

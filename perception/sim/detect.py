@@ -4,7 +4,9 @@ Fully vectorised over all frames of a view. Randomness comes from one
 ``numpy.random.Generator`` seeded by ``(seed, view, crc32(scene name))``, so the same
 seed gives the same detections. Outputs are rounded to the precision of the export
 formats (boxes 0.01 px, scores and probabilities 1e-4, keypoints 0.01 px) so that
-writing and reading the files gives back exactly the same tables.
+writing and reading the files gives back exactly the same tables. The ``content`` state
+readings come from a second generator (``(seed, view, crc32(scene name), 1)``), drawn after
+everything else, so adding them left every other column unchanged.
 """
 
 from __future__ import annotations
@@ -16,7 +18,7 @@ import numpy as np
 
 from perception.sim.groundtruth import VISIBLE, ViewTruth
 from perception.sim.noise import NoiseModel
-from perception.sim.tables import LABELS, ObjectTable, PoseTable, sort_by_frame
+from perception.sim.tables import CONTENTS, LABELS, ObjectTable, PoseTable, sort_by_frame
 from perception.sim.timeline import Timeline
 from perception.sim.world import COLOURS, KINDS, MATERIALS, World
 
@@ -206,6 +208,35 @@ def _pose_rows(world: World, vt: ViewTruth, nm: NoiseModel, rng: np.random.Gener
     }
 
 
+def _true_contents(tl: Timeline) -> np.ndarray:
+    """(T, O) int index into :data:`CONTENTS` of each object's content per frame, -1 for
+    objects without a ``content`` attribute."""
+    out = np.full((tl.n_frames, len(tl.world.objects)), -1, dtype=np.int64)
+    for o, spec in enumerate(tl.world.objects):
+        value = dict(spec.attributes).get("content")
+        if value in CONTENTS:
+            out[:, o] = CONTENTS.index(value)
+    for f, o, k, v in tl.attr_changes:  # sorted by frame: later changes overwrite
+        if k == "content" and v in CONTENTS and out[0, o] >= 0:
+            out[f:, o] = CONTENTS.index(v)
+    return out
+
+
+def _content_readings(tl: Timeline, frame: np.ndarray, truth: np.ndarray, nm: NoiseModel,
+                      rng: np.random.Generator) -> np.ndarray:
+    """(N, 2) float32 content probabilities of detection rows (``frame``, ``truth``): the
+    assumed state classifier's reading (``nm.content_confusion``) for objects that have a
+    content, zeros for the others and for false positives."""
+    out = np.zeros((len(frame), len(CONTENTS)), np.float32)
+    true = np.full(len(frame), -1, dtype=np.int64)
+    obj = truth >= 0
+    true[obj] = _true_contents(tl)[frame[obj], truth[obj]]
+    has = true >= 0
+    if has.any():
+        out[has] = _attribute_probs(true[has], np.asarray(nm.content_confusion), nm, rng)
+    return out
+
+
 def detect_view(tl: Timeline, vt: ViewTruth, nm: NoiseModel, seed: int, scene: str = "") -> tuple[ObjectTable, PoseTable]:
     """Object and person detections of one view over the whole scene."""
     rng = np.random.default_rng([seed, vt.view, zlib.crc32(scene.encode("utf-8"))])
@@ -217,4 +248,6 @@ def detect_view(tl: Timeline, vt: ViewTruth, nm: NoiseModel, seed: int, scene: s
     poses = _pose_rows(tl.world, vt, nm, rng)
     keep = poses["score"] >= nm.score_threshold
     poses = sort_by_frame({k: v[keep] for k, v in poses.items()})
+    state_rng = np.random.default_rng([seed, vt.view, zlib.crc32(scene.encode("utf-8")), 1])
+    cols["content"] = _content_readings(tl, cols["frame"], cols["truth"], nm, state_rng)
     return ObjectTable(view=vt.view, **cols), PoseTable(view=vt.view, **poses)

@@ -3,7 +3,9 @@
 A :class:`NoiseModel` says how a simulated detector departs from ground truth:
 missed detections (likelier for small and partly occluded boxes), false positives,
 box jitter proportional to box size, detection scores, attribute confusion (row-
-stochastic matrices over :data:`COLOURS` and :data:`MATERIALS`), appearance features
+stochastic matrices over :data:`COLOURS` and :data:`MATERIALS`; for objects with a mutable
+``content``, a 2 x 2 confusion over :data:`CONTENTS`, an assumed state classifier, see
+``docs/simulator.md``), appearance features
 (an identity embedding per person, one per appearance class of objects, so look-alike
 cups share theirs, plus per-frame noise) and keypoint jitter. The generator itself is
 in :mod:`perception.sim.detect`.
@@ -69,6 +71,8 @@ class NoiseModel:
     colour_confusion: tuple[tuple[float, ...], ...] = _confusion(4, 0.93, ((3, 1, 0.04), (1, 3, 0.04), (2, 0, 0.01)))
     material_confusion: tuple[tuple[float, ...], ...] = _confusion(3, 0.88, ((0, 2, 0.05), (2, 0, 0.05)))
     attr_confidence: tuple[float, float] = (0.55, 0.95)
+    #: Assumed state classifier (full / empty) on detections of objects with a ``content``.
+    content_confusion: tuple[tuple[float, ...], ...] = _confusion(2, 0.85, ())
     feature_dim: int = 32
     feature_noise: float = 0.15  # L2 norm of the per-frame noise added to the unit embedding
     keypoint_sigma: float = 0.015  # fraction of the person box height
@@ -102,7 +106,8 @@ class NoiseModel:
                 msg = f"{where}: {name}={v}; expected a value in [0, 1)"
                 raise ScenarioError(msg)
         for name, mat, n in (("colour_confusion", self.colour_confusion, 4),
-                             ("material_confusion", self.material_confusion, 3)):
+                             ("material_confusion", self.material_confusion, 3),
+                             ("content_confusion", self.content_confusion, 2)):
             m = np.asarray(mat)
             if m.shape != (n, n) or np.any(m < 0) or not np.allclose(m.sum(1), 1.0):
                 msg = f"{where}: {name} must be a {n}x{n} row-stochastic matrix, found shape {m.shape}"
@@ -120,7 +125,8 @@ PRESETS: dict[str, NoiseModel] = {
     "clean": NoiseModel(miss_base=0.0, size_mid=-1e9, vis_min=0.0, vis_power=0.0, person_miss_base=0.0,
                         person_size_mid=-1e9, fp_rate=0.0, jitter_centre=0.0, jitter_scale=0.0,
                         score_sigma=0.0, colour_confusion=_confusion(4, 1.0, ()),
-                        material_confusion=_confusion(3, 1.0, ()), attr_confidence=(1.0, 1.0),
+                        material_confusion=_confusion(3, 1.0, ()), content_confusion=_confusion(2, 1.0, ()),
+                        attr_confidence=(1.0, 1.0),
                         feature_noise=0.0, keypoint_sigma=0.0, clean=True),
     "default": NoiseModel().scaled(DEFAULT_SCALE),
     "hard": NoiseModel().scaled(2.0 * DEFAULT_SCALE),

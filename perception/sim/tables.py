@@ -4,7 +4,9 @@ A scene's detections run to hundreds of thousands of rows, so they are kept as n
 columns sorted by frame; :meth:`ObjectTable.records` and :meth:`PoseTable.records`
 build the shared :class:`perception.records.Detection` / :class:`Pose` records for a
 frame range on demand. ``truth`` columns (ground-truth entity index or -1 for a false
-positive) are simulator-only and never written to detection files.
+positive) are simulator-only and never written to detection files. ``content`` is a
+mutable state reading (full / empty), not appearance: kept apart from ``colour`` and
+``material`` so that identity (the fusion's attribute term) never sees it.
 """
 
 from __future__ import annotations
@@ -19,10 +21,12 @@ from perception.sim.world import COLOURS, MATERIALS
 
 log = logging.getLogger(__name__)
 
-__all__ = ["LABELS", "ObjectTable", "PoseTable"]
+__all__ = ["CONTENTS", "LABELS", "ObjectTable", "PoseTable"]
 
 #: Detector class names; the index is the ``label`` column.
 LABELS: tuple[str, ...] = ("person", "cup", "bowl", "box", "sports ball")
+#: Classes of the ``content`` state reading (column order of ``ObjectTable.content``).
+CONTENTS: tuple[str, ...] = ("full", "empty")
 
 
 def _box(row: np.ndarray) -> tuple[float, float, float, float]:
@@ -43,7 +47,10 @@ class ObjectTable:
     ``score`` (N,) float32; ``label`` (N,) int8 into :data:`LABELS`; ``colour`` (N, 4)
     and ``material`` (N, 3) float32 probabilities in :data:`COLOURS` /
     :data:`MATERIALS` order; ``feature`` (N, D) float32 L2-normalised; ``truth`` (N,)
-    int32 object index or -1 (false positive).
+    int32 object index or -1 (false positive); ``content`` (N, 2) float32 probabilities
+    in :data:`CONTENTS` order, a row of zeros where the detector gives no state reading
+    (objects without a content, false positives), or None (no column: read as zeros, see
+    :meth:`contents`).
     """
 
     view: int
@@ -55,19 +62,30 @@ class ObjectTable:
     material: np.ndarray
     feature: np.ndarray
     truth: np.ndarray
+    content: np.ndarray | None = None
 
     def __len__(self) -> int:
         return len(self.frame)
 
+    def contents(self) -> np.ndarray:
+        """(N, 2) float32 content probabilities, zeros where there is no reading."""
+        if self.content is None:
+            return np.zeros((len(self.frame), len(CONTENTS)), np.float32)
+        return self.content
+
     def records(self, lo: int = 0, hi: int | None = None) -> list[Detection]:
-        """Detections of frames ``lo <= frame < hi`` as records (row order kept)."""
+        """Detections of frames ``lo <= frame < hi`` as records (row order kept); a state
+        reading, where there is one, is the ``content`` attribute."""
         sl = _frame_slice(self.frame, lo, np.iinfo(np.int32).max if hi is None else hi)
+        content = self.contents()
         out = []
         for i in range(sl.start, sl.stop):
             attrs = {
                 "colour": {c: round(float(p), 4) for c, p in zip(COLOURS, self.colour[i], strict=True)},
                 "material": {m: round(float(p), 4) for m, p in zip(MATERIALS, self.material[i], strict=True)},
             }
+            if content[i].any():
+                attrs["content"] = {c: round(float(p), 4) for c, p in zip(CONTENTS, content[i], strict=True)}
             out.append(Detection(view=self.view, frame=int(self.frame[i]), box=_box(self.box[i]),
                                  score=round(float(self.score[i]), 4),
                                  label=LABELS[int(self.label[i])], attributes=attrs,

@@ -158,3 +158,26 @@ def test_world_positions_round_trip(tmp_path: Path, small_scene) -> None:
     assert np.array_equal(back.xyz, rows.xyz)
     write_world_positions(tmp_path / "w2.txt", back)
     assert filecmp.cmp(tmp_path / "w.txt", tmp_path / "w2.txt", shallow=False)
+
+
+def test_coco_carries_content_and_reads_old_files(tmp_path: Path) -> None:
+    """Content readings round-trip through the COCO results file; a file without them (as
+    written before the column existed) reads as no reading."""
+    import json
+
+    t = build_scene("fig5_milk_unseen", seed=3, frames=120, views=1).objects[0]
+    write_coco_results(tmp_path / "d.json", t)
+    back = read_coco_results(tmp_path / "d.json")
+    _same_table(t, back, ("frame", "box", "colour", "material", "content"))
+    assert back.content.any()
+    items = json.loads((tmp_path / "d.json").read_text())
+    for e in items:
+        e["attributes"].pop("content", None)
+    (tmp_path / "old.json").write_text(json.dumps(items))
+    old = read_coco_results(tmp_path / "old.json")
+    _same_table(t, old, ("frame", "box", "colour", "material"))
+    assert old.content.shape == (len(t), 2)
+    assert not old.content.any()
+    rec = old.records()[0]
+    assert "content" not in rec.attributes
+    assert set(t.records()[0].attributes) <= {"colour", "material", "content"}

@@ -77,3 +77,35 @@ def test_bad_parameters_are_refused() -> None:
         build_scene("fig3_twin_cups", noise=NoiseModel(miss_base=1.5), frames=10, views=1)
     with pytest.raises(ScenarioError, match="unknown noise preset 'loud'"):
         preset("loud")
+
+
+def test_content_readings_follow_the_milk_box_state() -> None:
+    """Milk boxes get a full/empty reading right at ~content_confusion's rate, emptied from
+    the set event's frame on; cups and false positives get none; clean is exact."""
+    from perception.sim.tables import CONTENTS
+
+    for name, lo, hi in (("default", 0.80, 0.90), ("clean", 1.0, 1.0)):
+        scene = build_scene("fig5_milk_unseen", seed=5, views=1, noise=name)
+        (f, o, _, value), = scene.timeline.attr_changes
+        t = scene.objects[0]
+        milk = np.isin(t.truth, [i for i, s in enumerate(scene.world.objects) if s.kind == "milk"])
+        assert t.content[milk].any(axis=1).all()
+        assert not t.content[~milk].any()
+        true = np.where((t.truth == o) & (t.frame >= f), CONTENTS.index(value), CONTENTS.index("full"))[milk]
+        acc = float(np.mean(t.content[milk].argmax(axis=1) == true))
+        assert lo <= acc <= hi, (name, acc)
+
+
+def test_content_readings_leave_the_other_columns_unchanged() -> None:
+    """The state readings come from their own generator: without them (a model whose
+    content confusion differs) every other column is the same."""
+    from dataclasses import replace
+
+    from perception.sim.noise import _confusion
+
+    a = build_scene("fig5_milk_unseen", seed=6, views=1, frames=200)
+    b = build_scene("fig5_milk_unseen", seed=6, views=1, frames=200,
+                    noise=replace(preset("default"), content_confusion=_confusion(2, 0.5, ())))
+    for k in ("frame", "box", "score", "label", "colour", "material", "feature", "truth"):
+        assert np.array_equal(getattr(a.objects[0], k), getattr(b.objects[0], k)), k
+    assert not np.array_equal(a.objects[0].content, b.objects[0].content)

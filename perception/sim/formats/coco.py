@@ -3,7 +3,8 @@
 One file per view: a JSON list of ``{"image_id", "category_id", "bbox": [x, y, w, h],
 "score"}`` as in the COCO results format, plus two optional keys the simulator writes
 and any user file may carry: ``"attributes"`` (``{"colour": {...}, "material": {...}}``
-probabilities) and ``"feature_row"`` (row of the ``(N, D)`` float32 array in the sidecar
+probabilities, and ``"content": {"full": p, "empty": q}`` on detections with a state
+reading; files without it read as no reading) and ``"feature_row"`` (row of the ``(N, D)`` float32 array in the sidecar
 ``<file stem>.features.npy``). ``image_id`` is the 0-based frame index (an integer, or
 a file name whose digits give it, e.g. ``"000123.png"``).
 """
@@ -25,7 +26,7 @@ from perception.sim.formats.fileio import (
     load_npy,
     save_npy,
 )
-from perception.sim.tables import LABELS, ObjectTable, sort_by_frame
+from perception.sim.tables import CONTENTS, LABELS, ObjectTable, sort_by_frame
 from perception.sim.world import COLOURS, MATERIALS
 
 log = logging.getLogger(__name__)
@@ -66,13 +67,17 @@ def write_coco_results(path: str | Path, table: ObjectTable) -> None:
     scores = np.round(table.score.astype(np.float64), 4).tolist()
     colours = np.round(table.colour.astype(np.float64), 4).tolist()
     materials = np.round(table.material.astype(np.float64), 4).tolist()
+    content = table.contents()
+    has_state = content.any(axis=1).tolist()
+    states = np.round(content.astype(np.float64), 4).tolist()
     items = [{
         "image_id": frames[i],
         "category_id": cats[i],
         "bbox": boxes[i],
         "score": scores[i],
         "attributes": {"colour": dict(zip(COLOURS, colours[i], strict=True)),
-                       "material": dict(zip(MATERIALS, materials[i], strict=True))},
+                       "material": dict(zip(MATERIALS, materials[i], strict=True)),
+                       **({"content": dict(zip(CONTENTS, states[i], strict=True))} if has_state[i] else {})},
         "feature_row": i,
     } for i in range(len(table))]
     atomic_write_text(path, dumps_lines(items))
@@ -94,14 +99,15 @@ def read_coco_results(path: str | Path, view: int = 0) -> ObjectTable:
     """Read a COCO results file (ours or a user's) as an :class:`ObjectTable`.
 
     Categories other than :data:`CATEGORY_IDS` are skipped (logged); missing attributes
-    read as zeros, a missing feature sidecar as zero-width features.
+    (``content`` included: files written before it existed) read as zeros, a missing feature sidecar as zero-width features.
     """
     data = load_json(path)
     if not isinstance(data, list):
         msg = f"{path}: expected a JSON list of detections (COCO results format), found {type(data).__name__}"
         raise PerceptionInputError(msg)
     feats = load_npy(features_path(path)) if features_path(path).exists() else None
-    cols: dict[str, list[Any]] = {k: [] for k in ("frame", "box", "score", "label", "colour", "material", "row")}
+    cols: dict[str, list[Any]] = {k: [] for k in ("frame", "box", "score", "label", "colour", "material", "content",
+                                                   "row")}
     skipped = 0
     for i, e in enumerate(data):
         where = f"{path}: [{i}]"
@@ -122,6 +128,7 @@ def read_coco_results(path: str | Path, view: int = 0) -> ObjectTable:
         cols["label"].append(LABELS.index(label))
         cols["colour"].append(_probs(e, "colour", COLOURS, where))
         cols["material"].append(_probs(e, "material", MATERIALS, where))
+        cols["content"].append(_probs(e, "content", CONTENTS, where))
         cols["row"].append(int(e.get("feature_row", -1)))
     if skipped:
         log.info("%s: skipped %d detections of other categories", path, skipped)
@@ -144,6 +151,7 @@ def _table(cols: dict[str, list[Any]], feats: np.ndarray | None, view: int, path
         "material": np.asarray(cols["material"], dtype=np.float32).reshape(n, 3),
         "feature": feature,
         "truth": np.full(n, -1, np.int32),
+        "content": np.asarray(cols["content"], dtype=np.float32).reshape(n, len(CONTENTS)),
     }
     order_ok = n == 0 or bool(np.all(np.diff(arrays["frame"]) >= 0))
     if not order_ok:
