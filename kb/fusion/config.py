@@ -130,6 +130,16 @@ class FusionConfig:
     sticky_holder : bool
         A seen held object keeps its holder while the holder is within ``reach`` (no
         frame-to-frame flips between two people standing close).
+    held_z_low, held_z_high, held_z_speed, held_z_step : float
+        A held object's detection is compared with its expected position along the ray, at
+        heights within ``held_z_speed`` metres per frame (since last seen; at most
+        ``held_z_step``) of its expected height and between ``held_z_low`` and ``held_z_high``
+        (lifting, putting down, into a basket on the floor), not where the ray meets
+        ``hand_z`` (``held_z_speed`` 0: there).
+    agent_step : float
+        Farthest an agent's fused position moves per frame (metres; times one plus the
+        frames it was unseen): a jittering box far from a camera moves its floor point by
+        half a metre, nobody walks that fast (0: no limit).
     """
 
     weights: EnergyWeights = field(default_factory=EnergyWeights)
@@ -166,6 +176,11 @@ class FusionConfig:
     merge_held: bool = True
     merge_apart: bool = True
     view_spread: float = 0.15
+    agent_step: float = 0.12
+    held_z_low: float = 0.0
+    held_z_high: float = 1.3
+    held_z_speed: float = 0.05
+    held_z_step: float = 0.15
 
 
 def fit_transition_probabilities(sequences: Iterable[np.ndarray], alpha: float = 1.0) -> np.ndarray:

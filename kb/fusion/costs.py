@@ -34,7 +34,7 @@ from kb.fusion.energies import P_FLOOR, appearance_energy, attribute_energy, det
 
 log = logging.getLogger(__name__)
 
-__all__ = ["SPARSE_PAIRS", "CostInputs", "ObjectCost", "agent_cost", "object_cost"]
+__all__ = ["SPARSE_PAIRS", "CostInputs", "ObjectCost", "agent_cost", "object_cost", "ray_points"]
 
 #: Above this many (entity, proposal) pairs only the pairs within the gates are summed.
 SPARSE_PAIRS = 6000
@@ -131,6 +131,36 @@ def agent_cost(x: CostInputs, cfg: FusionConfig):  # type: ignore[no-untyped-def
     return cost, world, cfg.new_entity_cost + cfg.weights.detection * e_d, tolerance
 
 
+def ray_points(c: np.ndarray, d: np.ndarray, e: np.ndarray, z_lo: np.ndarray, z_hi: np.ndarray) -> np.ndarray:
+    """(N, M, 3) the point of each ray nearest each expected position, within a height band.
+
+    Rays from centres ``c`` (M, 3) along ``d`` (M, 3) (not normalised), expected positions
+    ``e`` (N, 3), metres; the band of entity n is ``z_lo[n]`` to ``z_hi[n]`` (N,). A held cup
+    is at hand height while carried but between the surface and the hand while it is lifted
+    or put down (down to the floor for a basket), so its detection's ray is compared with
+    where the object is expected near its current height, not cut at one plane. Pairs whose
+    ray misses the band in front of the camera, or whose band is empty (``z_lo > z_hi``), are NaN.
+    """
+    dd = np.einsum("ij,ij->i", d, d)
+    s = (e @ d.T - np.einsum("ij,ij->i", c, d)[None, :]) / np.maximum(dd, 1e-12)[None, :]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s_a = (z_lo[:, None] - c[None, :, 2]) / d[None, :, 2]
+        s_b = (z_hi[:, None] - c[None, :, 2]) / d[None, :, 2]
+    lo = np.maximum(np.fmin(s_a, s_b), 0.0)
+    hi = np.fmax(s_a, s_b)
+    s = np.where((hi > lo) & (z_lo <= z_hi)[:, None], np.clip(s, lo, hi), np.nan)
+    return c[None, :, :] + s[:, :, None] * d[None, :, :]
+
+
+def held_band(cfg: FusionConfig, expected: np.ndarray, missing: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(N,), (N,) heights (metres) a held detection of each object may be at: its expected height
+    give or take ``held_z_speed`` per frame since it was last seen, at most ``held_z_step``,
+    within ``held_z_low`` .. ``held_z_high`` (an object carried unseen is at hand height: when it
+    shows again far below, it was put down, which the free option prices)."""
+    dz = np.minimum(cfg.held_z_speed * (1 + missing), cfg.held_z_step)
+    return (np.maximum(cfg.held_z_low, expected[:, 2] - dz), np.minimum(cfg.held_z_high, expected[:, 2] + dz))
+
+
 @dataclass(frozen=True, slots=True)
 class ObjectCost:
     """Energies of one frame's object pairs, with the state each pair implies.
@@ -139,6 +169,8 @@ class ObjectCost:
     ``s_{t+1}`` (0 = free, ``j`` = held by agent ``j - 1``); ``world_free`` / ``world_held``
     (M, 3) are each proposal's position on its support surface / at hand height;
     ``appearance`` (N, M) is E_A of every pair (None without features), as computed for the cost.
+    ``centre`` / ``ray`` (M, 3) and ``expected`` (N, 3) give :meth:`held_points`, the held
+    position of chosen pairs when ``held_band`` (the :func:`ray_points` height band) is set.
     """
 
     cost: np.ndarray
@@ -148,6 +180,29 @@ class ObjectCost:
     new: np.ndarray
     tolerance: np.ndarray
     appearance: np.ndarray | None = None
+    centre: np.ndarray | None = None
+    ray: np.ndarray | None = None
+    expected: np.ndarray | None = None
+    held_band: tuple[np.ndarray, np.ndarray] | None = None
+    was_held: np.ndarray | None = None
+
+    def held_points(self, ent: np.ndarray, col: np.ndarray) -> np.ndarray:
+        """(P, 3) held position of pairs (``ent``, ``col``): the ray point nearest the expected one.
+
+        Without a height band (or rays), the proposals' points at hand height ``world_held``.
+        """
+        out = self.world_held[col]
+        if self.held_band is None or self.centre is None or self.ray is None or self.expected is None:
+            return out
+        lo, hi = self.held_band
+        for i, (e, c) in enumerate(zip(ent.tolist(), col.tolist(), strict=True)):
+            if not self.was_held[e]:
+                continue
+            out[i] = ray_points(self.centre[c : c + 1], self.ray[c : c + 1], self.expected[e : e + 1],
+                                lo[e : e + 1], hi[e : e + 1])[0, 0]  # fmt: skip
+        bad = ~np.isfinite(out[:, 0])
+        out[bad] = self.world_held[col[bad]]
+        return out
 
 
 @dataclass(frozen=True, slots=True)
@@ -294,8 +349,13 @@ def object_cost(x: CostInputs, cfg: FusionConfig) -> ObjectCost:
     state = np.zeros(cost.shape, dtype=np.int64)
     # the held option is forbidden wherever no agent is within reach: only those columns
     near_cols = near.nonzero()[0]
+    band = held_band(cfg, expected, x.missing) if cfg.held_z_speed > 0 else None
     if len(near_cols):
         d_held = _finite(sp.spatial.distance.cdist(expected, world_held[near_cols]))
+        rows = np.flatnonzero(held) if band is not None else np.zeros(0, np.int64)
+        if len(rows):  # held objects: along the ray near their height (lifted, put down)
+            pts = ray_points(c[near_cols], d[near_cols], expected[rows], band[0][rows], band[1][rows])
+            d_held[rows] = _finite(norm(pts - expected[rows, None, :], axis=2))
         forbid_held = d_held > tolerance[near_cols][None, :] + cfg.reach
         sub = None if dense is None else tuple(None if t is None else t[:, near_cols] for t in dense)
         cost_held = _option_cost(cfg, d_held, trans_held, forbid_held, shared.columns(near_cols), sub)
@@ -309,4 +369,5 @@ def object_cost(x: CostInputs, cfg: FusionConfig) -> ObjectCost:
         world_free=world_free, world_held=world_held,
         new=cfg.new_entity_cost + cfg.weights.detection * shared.detection,
         tolerance=tolerance, appearance=shared.appearance,
+        centre=c, ray=d, expected=expected, held_band=band, was_held=held,
     )  # fmt: skip

@@ -46,6 +46,21 @@ log = logging.getLogger(__name__)
 __all__ = ["FusionResult", "JointFusion"]
 
 
+def _limited_step(prev: np.ndarray, new: np.ndarray, limit: np.ndarray) -> np.ndarray:
+    """(N, 3) ``new`` moved back towards ``prev`` so that no entity moves more than ``limit`` (N,) metres.
+
+    A person's floor point back-projected from one box jumps by half a metre when the box's
+    bottom jitters by a few pixels far from the camera; nobody walks that fast, so the step
+    is cut to ``limit`` (horizontally; heights are kept).
+    """
+    step = new[:, :2] - prev[:, :2]
+    length = np.linalg.norm(step, axis=1)
+    scale = np.minimum(1.0, limit / np.maximum(length, 1e-12))
+    out = new.copy()
+    out[:, :2] = prev[:, :2] + step * scale[:, None]
+    return out
+
+
 class _Entities:
     """Struct of arrays over the joint entities of one kind (objects or agents)."""
 
@@ -160,7 +175,7 @@ class JointFusion(HeldByRules, DuplicateRules):
                             kappa_prev, self.agents.pos, ents.missing, self.agents.alive)  # fmt: skip
         if kind:
             cost, world, new, tolerance = agent_cost(inputs, self.cfg)
-            state = world_held = None
+            state = world_held = oc = None
             far = appearance_gate(ents.feat, batch.feature, self.cfg.agent_appearance_gate)
         else:
             oc = object_cost(inputs, self.cfg)
@@ -194,9 +209,8 @@ class JointFusion(HeldByRules, DuplicateRules):
             s_pair[n_matched:] = 0  # reclaimed: put down, free
             if self.cfg.sticky_holder:
                 s_pair = self._sticky(pairs[:, 0], s_pair, world_held[pairs[:, 1]])
-            pos[: len(pairs)] = np.where(
-                s_pair[:, None] > 0, world_held[pairs[:, 1]], pos[: len(pairs)]
-            )
+            hp = np.flatnonzero(s_pair > 0)
+            pos[hp] = oc.held_points(pairs[hp, 0], pairs[hp, 1])
             self._states(pairs[:, 0], s_pair)
         if not kind:
             self._views_now = (ids, batch.view[props])
@@ -288,6 +302,8 @@ class JointFusion(HeldByRules, DuplicateRules):
         mean = total / np.maximum(count, 1.0)[:, None]
         if ents is self.objects and self.cfg.view_spread > 0 and len(ids):
             mean = self._consistent(ids, pos, mean)
+        elif ents is self.agents and self.cfg.agent_step > 0 and len(ids):
+            mean = _limited_step(ents.pos, mean, self.cfg.agent_step * (1 + ents.missing))
         ents.pos[seen] = mean[seen]
         if ents.feat is not None and ents.feat.shape[1] and len(ids):
             pooled = np.zeros_like(ents.feat)

@@ -265,7 +265,9 @@ def _random_frame(seed):
     surfaces = np.array([(0.0, 0.0, 2.0, 1.5, 0.75), (0.5, 0.8, 1.5, 1.2, 1.0)])[: int(rng.integers(0, 3))]
     trans = np.array([[0.7, 0.3], [0.01, 0.99]]) if seed % 2 else np.array([[0.5, 0.5], [0.0, 1.0]])
     weights = EnergyWeights() if seed % 3 else EnergyWeights(spatial=2.0, attribute=0.0, classification=0.5)
-    return x, FusionConfig(surfaces=surfaces, transition=trans, weights=weights)
+    # held_z_speed 0: held pairs measured where the ray meets hand_z, the model written out above
+    # (the height band along the ray is tested in test_held_ray.py)
+    return x, FusionConfig(surfaces=surfaces, transition=trans, weights=weights, held_z_speed=0.0)
 
 
 @pytest.mark.parametrize("sparse", [False, True])

@@ -45,7 +45,8 @@ def scenario(n_frames=120):
 
 def run(frames, seed=0):
     rng = np.random.default_rng(seed)
-    fusion = JointFusion(CAMERAS, FusionConfig(object_z=TABLE_Z), n_attr=1)
+    # the scripted agent walks up to 0.19 m per frame, faster than the default agent_step
+    fusion = JointFusion(CAMERAS, FusionConfig(object_z=TABLE_Z, agent_step=0.25), n_attr=1)
     for t, (cups, agents) in enumerate(frames):
         views = [proposals(k, t, cam, cups, agents, COLOURS, rng) for k, cam in enumerate(CAMERAS)]
         fusion.step(t, views)
