@@ -136,6 +136,10 @@ class FusionConfig:
         ``held_z_step``) of its expected height and between ``held_z_low`` and ``held_z_high``
         (lifting, putting down, into a basket on the floor), not where the ray meets
         ``hand_z`` (``held_z_speed`` 0: there).
+    takeover_metres, takeover_gap : float, int
+        A young entity confirmed within ``takeover_gap`` frames of the last sighting of an
+        older look-alike, within ``takeover_metres`` of where that one was last and while it
+        is unseen, is that older entity (``takeover_metres`` 0: never).
     agent_step : float
         Farthest an agent's fused position moves per frame (metres; times one plus the
         frames it was unseen): a jittering box far from a camera moves its floor point by
@@ -177,6 +181,8 @@ class FusionConfig:
     merge_apart: bool = True
     view_spread: float = 0.15
     agent_step: float = 0.12
+    takeover_metres: float = 1.5
+    takeover_gap: int = 30
     held_z_low: float = 0.0
     held_z_high: float = 1.3
     held_z_speed: float = 0.05

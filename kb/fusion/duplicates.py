@@ -77,6 +77,53 @@ class DuplicateRules:
                 objs.hits[a] += objs.hits[b]
                 log.debug("object %d merged into %d", b, a)
 
+    def _takeover(self, frame: int) -> None:
+        """An old entity that went unseen just before a young look-alike was born nearby takes it over.
+
+        Entity ``b``, confirmed this frame (``hits == confirm_hits``) and born at most
+        ``takeover_gap`` frames after the last sighting of an older entity ``a`` of the same look
+        (the appearance gate) that has not been seen since ``b`` was born, within
+        ``takeover_metres`` of where ``a`` was last: ``b`` is ``a`` (its detections during a
+        lift or a put-down fit neither of ``a``'s state options, so ``b`` was born while ``a``
+        was missing for fewer than ``reid_after`` frames, too few to re-identify it). ``a``
+        takes ``b``'s state; ``b``'s rows are reported under ``a``'s id and ``a``'s own rows
+        since ``b``'s birth (a stale position) are dropped. The nearest ``a`` wins.
+        """
+        objs, cfg = self.objects, self.cfg
+        new = np.flatnonzero(objs.alive & (objs.hits == cfg.confirm_hits) & (objs.missing == 0))
+        if len(new) == 0:
+            return
+        last = frame - objs.missing  # frame each entity was last seen
+        for b in new.tolist():
+            cand = np.flatnonzero(objs.alive[:b] & (objs.hits[:b] >= cfg.confirm_hits)
+                                  & (last[:b] < objs.born[b]) & (last[:b] >= objs.born[b] - cfg.takeover_gap))  # fmt: skip
+            if len(cand) == 0:
+                continue
+            d = np.linalg.norm(objs.pos[cand, :2] - objs.first[b, :2], axis=1)
+            ok = d <= cfg.takeover_metres
+            cand, d = cand[ok], d[ok]
+            cand_ok = [a for a in cand[np.argsort(d)].tolist() if self._looks_alike(a, b)]
+            if cand_ok:
+                self._absorb(cand_ok[0], b, int(objs.born[b]))
+
+    def _absorb(self, a: int, b: int, since: int) -> None:
+        """Entity ``a`` takes over ``b``'s state; ``b`` dies, its rows reported as ``a``'s."""
+        objs = self.objects
+        for arr in (objs.pos, objs.holder, objs.missing, objs.taker, objs.origin, objs.clear_miss):
+            arr[a] = arr[b]
+        if objs.feat is not None:
+            objs.feat[a] = objs.feat[b]
+        objs.hits[a] += objs.hits[b]
+        objs.alive[b] = False
+        objs.alias[b] = a
+        for i in range(len(self._rows) - 1, -1, -1):
+            f, live, pos, holder = self._rows[i]
+            if f < since:
+                break
+            keep = live != a
+            self._rows[i] = (f, live[keep], pos[keep], holder[keep])
+        log.debug("object %d taken over by %d (unseen since before its birth)", b, a)
+
     def _near_pairs(self, live: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(P,), (P,) indices into ``live`` (i < j, in ``np.nonzero`` order) of merge candidates.
 

@@ -76,12 +76,16 @@ class _Entities:
         self.origin = np.zeros((0, 3))  # where a held object was taken from (NaN: unknown / free)
         self.clear_miss = np.zeros(0, dtype=np.int64)  # missing frames with a clear (unoccluded) view
         self.alias = np.zeros(0, dtype=np.int64)  # the entity each was merged into (itself if none)
+        self.born = np.zeros(0, dtype=np.int64)  # frame of birth
+        self.first = np.zeros((0, 3))  # position at birth
 
     def __len__(self) -> int:
         return len(self.pos)
 
-    def add(self, pos: np.ndarray, feat: np.ndarray, attr: np.ndarray) -> np.ndarray:
+    def add(self, pos: np.ndarray, feat: np.ndarray, attr: np.ndarray, frame: int = 0) -> np.ndarray:
         first = len(self.pos)
+        self.born = np.concatenate([self.born, np.full(len(pos), frame, dtype=np.int64)])
+        self.first = np.concatenate([self.first, pos])
         self.pos = np.concatenate([self.pos, pos])
         self.feat = feat.copy() if self.feat is None else np.concatenate([self.feat, feat])
         self.attr = np.concatenate([self.attr, attr.reshape(len(pos), self.attr.shape[1])])
@@ -147,6 +151,7 @@ class JointFusion(HeldByRules, DuplicateRules):
         self._assigned: list[np.ndarray] = []
         self._close: dict[tuple[int, int], int] = {}  # object pairs close in consecutive frames
         self._views_now: tuple[np.ndarray, np.ndarray] = (np.zeros(0, np.int64), np.zeros(0, np.int64))
+        self._frame = 0
 
     def step(self, frame: int, views: Sequence[ViewProposals]) -> None:
         """Fuse the proposals of all views at ``frame``."""
@@ -154,6 +159,7 @@ class JointFusion(HeldByRules, DuplicateRules):
 
     def step_batch(self, frame: int, objects: ViewBatch, agents: ViewBatch) -> None:
         """Fuse one frame given the stacked object and agent proposals of all views."""
+        self._frame = frame
         kappa_prev = self.agents.pos.copy()
         self._assign(frame, agents, 1, kappa_prev)
         seen = self._assign(frame, objects, 0, kappa_prev)
@@ -161,6 +167,8 @@ class JointFusion(HeldByRules, DuplicateRules):
         self._take(seen, *self._clear_and_visible(agents))
         if self.cfg.merge_dist > 0:
             self._merge()
+        if self.cfg.takeover_metres > 0:
+            self._takeover(frame)
         live = np.flatnonzero(self.objects.alive)
         self._rows.append((frame, live, self.objects.pos[live], self.objects.holder[live]))
         live_a = np.flatnonzero(self.agents.alive)
@@ -288,7 +296,7 @@ class JointFusion(HeldByRules, DuplicateRules):
             attr = (
                 batch.attr[c[fresh]] if ents.attr.shape[1] else np.zeros((len(fresh), 0), np.int64)
             )
-            out[sel[fresh]] = ents.add(world[c[fresh]], batch.feature[c[fresh]], attr)
+            out[sel[fresh]] = ents.add(world[c[fresh]], batch.feature[c[fresh]], attr, self._frame)
         return out
 
     def _update(
