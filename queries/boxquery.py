@@ -42,6 +42,11 @@ NEAR_IOU = 0.5  # ... with this IoU
 PREDECESSORS = True
 #: A predecessor's track ends at most this many frames after its successor's birth.
 PREDECESSOR_OVERLAP = 30
+#: Step 3: when the look-alike nearest the believed place has no detection at ``t_q`` (its
+#: box would be drawn), another look-alike on the same place (within ``ON_PLACE`` m of its
+#: region) that has one is answered instead: both rest where the person thinks.
+SEEN_FIRST = True
+ON_PLACE = 0.1
 
 
 @dataclass(frozen=True, slots=True)
@@ -58,6 +63,13 @@ class BoxAnswer:
     obj: str | None
     agent: str | None
     why: str
+
+
+def _outside(pos: np.ndarray, region: tuple[float, float, float, float]) -> float:
+    """Horizontal distance (m) from ``pos`` to a place's ``(x0, y0, x1, y1)`` region, 0 inside."""
+    dx = max(region[0] - pos[0], pos[0] - region[2], 0.0)
+    dy = max(region[1] - pos[1], pos[1] - region[3], 0.0)
+    return float(np.hypot(dx, dy))
 
 
 def _bottom(box) -> np.ndarray:  # type: ignore[no-untyped-def]
@@ -167,7 +179,8 @@ class BoxQA:
 
     # step 3 ------------------------------------------------------------------
     def answer_box(self, obj: str, place: str, frame: int) -> tuple[int, tuple | None, str | None]:
-        """(view, box, object) of the look-alike of ``obj`` nearest ``place`` at ``frame``."""
+        """(view, box, object) of the look-alike of ``obj`` nearest ``place`` at ``frame`` (one
+        with a detection of its own first among those on the place, see ``SEEN_FIRST``)."""
         attrs = self.parse.attrs[obj]
         ent, pos, holder = self.parse.objects_at(frame)
         like = np.array([self.parse.attrs[self.parse.names[e]] == attrs for e in ent], dtype=bool)
@@ -179,6 +192,14 @@ class BoxQA:
         d = np.where(like, np.linalg.norm(pos - centre, axis=1), np.inf)
         i = int(d.argmin())
         own = self._own_box(int(ent[i]), frame)
+        if own is None and SEEN_FIRST:  # a look-alike on the same place with a detection of its own
+            for j in np.argsort(d, kind="stable").tolist():
+                if not np.isfinite(d[j]) or _outside(pos[j], reg.region) > ON_PLACE:
+                    break
+                seen = self._own_box(int(ent[j]), frame)
+                if seen is not None and _outside(pos[i], reg.region) <= ON_PLACE:
+                    i, own = j, seen
+                    break
         return (*(own or self._draw(pos[i], frame, self.parse.names[ent[i]])), self.parse.names[ent[i]])
 
     def _own_box(self, entity: int, frame: int) -> tuple[int, tuple] | None:

@@ -51,6 +51,17 @@ PUT_REACH = 0.35
 #: ``HOLDER_SEEN`` of them, was put down where it was last seen (nearest place within
 #: ``PUT_REACH``). An object seen again in the same hands was carried (hidden by the body).
 HOLDER_SEEN = 0.5
+#: A held object unseen for ``UNSEEN_FRAMES`` or more and seen again beside the floor
+#: container (see ``FLOOR_Z``) nearest where it vanished was put into it and taken out
+#: again (whether or not the holder was seen meanwhile), by the agent nearest it then
+#: (within ``TAKER_REACH`` m; else the fusion's holder).
+REFOUND = True
+TAKER_REACH = 1.0
+#: A held object's last sighting is often at hand height beside a floor container, farther
+#: than ``PUT_REACH`` from it: floor containers are accepted up to ``FLOOR_REACH`` m (set
+#: on the development seeds' unseen gaps: objects really in a container were last seen
+#: 0.14-0.51 m from it, objects carried or elsewhere 0.56 m or more, but one at 0.40 m).
+FLOOR_REACH = 0.55
 #: Unseen origins: an object first seen held, within ``PUT_REACH`` of a floor container
 #: (a place lower than ``FLOOR_Z`` m: baskets and boxes, whose contents the cameras do not
 #: see), was taken out of it: it rested there from frame 0.
@@ -59,6 +70,8 @@ BIRTH_FLICKER = 10
 ORIGIN_REACH = 0.5  # metres from the mean of its first HAND_FRAMES held positions
 #: End held runs where the holder's wrists leave the object (queries/exp2_hands.py).
 HANDS = True
+#: A person unseen for longer than the room gap left when last seen (see ``_agent_rooms``).
+AGENT_GAP_FROM_START = True
 #: Vote the detections' content readings per state run into ``set`` events (queries/exp2_state.py).
 STATES = True
 #: Appearance vocabulary of the voted attributes: detector label as ``kind``.
@@ -193,7 +206,7 @@ def unseen_puts(runs: list[StateRun], res, regions: list[Place]) -> list[StateRu
         rows = np.flatnonzero((res.entity == cur.entity) & (res.frame >= prev.end - HAND_FRAMES) & (res.frame < prev.end))
         if len(rows) == 0:
             continue
-        place = _nearest_place(res.position[rows, :2].mean(axis=0), regions)
+        place = _put_place(res.position[rows, :2].mean(axis=0), regions)
         if place is not None and place != cur.value:
             log.debug("entity %d: unseen put at frame %d on %s, not %s", cur.entity, cur.start, place, cur.value)
             out[i] = replace(cur, value=place)
@@ -206,25 +219,61 @@ def _nearest_place(xy: np.ndarray, regions: list[Place], reach: float = PUT_REAC
     return regions[best].name if d[best] <= reach else None
 
 
+def _put_place(xy: np.ndarray, regions: list[Place]) -> str | None:
+    """Where an object last seen at ``xy`` was put unseen: the nearest place within
+    ``PUT_REACH``, else the nearest floor container within ``FLOOR_REACH``."""
+    floor = [p for p in regions if p.z < FLOOR_Z]
+    near = _nearest_place(xy, regions)
+    return near if near is not None or not floor else _nearest_place(xy, floor, FLOOR_REACH)
+
+
+def _position(res, entity: int, frame: int) -> np.ndarray | None:  # type: ignore[no-untyped-def]
+    row = np.flatnonzero((res.entity == entity) & (res.frame == frame))
+    return res.position[row[0], :2] if len(row) else None
+
+
+def _taker(res, pos: np.ndarray, frame: int, default: str) -> str:  # type: ignore[no-untyped-def]
+    """The joint agent nearest ``pos`` at ``frame`` (within ``TAKER_REACH`` m), else ``default``."""
+    sel = np.flatnonzero(res.agent_frame == frame)
+    if len(sel) == 0:
+        return default
+    d = np.linalg.norm(res.agent_position[sel, :2] - pos, axis=1)
+    k = int(d.argmin())
+    return f"agent{int(res.agent[sel[k]])}" if d[k] <= TAKER_REACH else default
+
+
 def _split_held(run: StateRun, res, obj_frames: np.ndarray, holder_frames: np.ndarray,  # type: ignore[no-untyped-def]
                 regions: list[Place]) -> list[StateRun]:
-    """A held run cut where its object is unseen while the holder is seen (put down)."""
+    """A held run cut where its object is unseen: put down (unseen to the end of the run
+    while the holder is seen), or put into a floor container and taken out again (seen again
+    beside the container it vanished at, ``REFOUND``; held after by the agent nearest then)."""
     seen = obj_frames[(obj_frames >= run.start) & (obj_frames < run.end)]
     if len(seen) == 0:
         return [run]
-    out, cur = [], run.start
+    floor = [p for p in regions if p.z < FLOOR_Z]
+    out, cur, holder = [], run.start, run.value
     for a, b in zip(seen.tolist(), [*seen[1:].tolist(), run.end], strict=True):
-        if b - a - 1 < UNSEEN_FRAMES or b != run.end:
-            continue  # short, or seen again in the same hands (carried, hidden by the body)
-        gap = np.count_nonzero((holder_frames > a) & (holder_frames < b))
-        row = np.flatnonzero((res.entity == run.entity) & (res.frame == a))
-        place = _nearest_place(res.position[row[0], :2], regions) if len(row) else None
-        if gap < HOLDER_SEEN * (b - a - 1) or place is None:
+        if b - a - 1 < UNSEEN_FRAMES:
             continue
-        out += [replace(run, start=cur, end=a + 1), StateRun(run.entity, "at", place, a + 1, b)]
+        last = _position(res, run.entity, a)
+        if last is None:
+            continue
+        if b == run.end:  # put down unseen if the holder was seen meanwhile
+            gap = np.count_nonzero((holder_frames > a) & (holder_frames < b))
+            place = _put_place(last, regions) if gap >= HOLDER_SEEN * (b - a - 1) else None
+        else:  # seen again: carried (hidden by the body) unless beside the container it vanished at
+            again = _position(res, run.entity, b)
+            place = _nearest_place(last, floor, FLOOR_REACH) if REFOUND and floor and again is not None else None
+            if place is not None and _nearest_place(again, floor, FLOOR_REACH) != place:
+                place = None
+        if place is None:
+            continue
+        out += [replace(run, value=holder, start=cur, end=a + 1), StateRun(run.entity, "at", place, a + 1, b)]
+        if b != run.end:
+            holder = _taker(res, again, b, run.value)
         cur = b
     if cur < run.end:
-        out.append(replace(run, start=cur, end=run.end))
+        out.append(replace(run, value=holder, start=cur, end=run.end))
     return out
 
 
@@ -277,7 +326,9 @@ def _holders_from_runs(entity: np.ndarray, frame: np.ndarray, holder: np.ndarray
 def _agent_rooms(scene, res, n_ag: int, gap: int = 45) -> np.ndarray:  # type: ignore[no-untyped-def]
     """(T, A) room of each joint agent on frames it is detected in some view; unseen gaps of
     up to ``gap`` frames keep the previous room, longer ones count as out of every room
-    (the cameras cover the rooms, not the corridor)."""
+    from their first frame (the cameras cover the rooms, not the corridor: the person left
+    when last seen; before, the exit came ``gap`` frames late, after people who stayed had
+    seen the next events, ``AGENT_GAP_FROM_START``)."""
     T = scene.n_frames
     seen = np.zeros((T, n_ag), dtype=bool)
     rows = res.assigned[res.assigned[:, 2] == 1]
@@ -286,14 +337,12 @@ def _agent_rooms(scene, res, n_ag: int, gap: int = 45) -> np.ndarray:  # type: i
     room[res.agent_frame, res.agent] = _rooms_of(scene.world, res.agent_position[:, :2])
     room[~seen] = -1
     for j in range(n_ag):
-        last, since = -1, gap + 1
-        for t in range(T):
-            if seen[t, j]:
-                last, since = room[t, j], 0
-            else:
-                since += 1
-                if since <= gap:
-                    room[t, j] = last
+        idx = np.flatnonzero(seen[:, j])
+        for a, b in zip(idx.tolist(), [*idx[1:].tolist(), T], strict=True):
+            if b - a - 1 <= gap:
+                room[a + 1 : b, j] = room[a, j]
+            elif not AGENT_GAP_FROM_START:
+                room[a + 1 : a + 1 + gap, j] = room[a, j]
     return room
 
 

@@ -114,9 +114,19 @@ def test_held_object_unseen_beside_its_seen_holder_was_put_down() -> None:
     out = unseen_holds(runs, res, places)
     assert [(r.relation, r.value, r.start, r.end) for r in out] == [
         ("held", "agent0", 0, 21), ("at", "basket2", 21, 150), ("held", "agent1", 150, 200)]
-    # seen again in the same hands: carried (hidden by the body), the run stands
+    # seen again in the same hands away from the basket: carried (hidden by the body), the run stands
     carried = [StateRun(0, "held", "agent0", 0, 200)]
-    assert unseen_holds(carried, res, places) == carried
+    moved = pos.copy()
+    moved[150:, :2] = [7.0, 3.0]
+    res_carried = SimpleNamespace(frame=frame, entity=res.entity, position=moved, assigned=res.assigned)
+    assert unseen_holds(carried, res_carried, places) == carried
+    # seen again beside the basket it vanished at: put in and taken out again, by the agent
+    # nearest it then (agent 1 at 0.3 m; agent 0 is 3 m away)
+    agents = SimpleNamespace(agent_frame=np.repeat(frame, 2), agent=np.tile([0, 1], 200),
+                             agent_position=np.tile([[6.3, 2.2, 0.0], [9.3, 2.5, 0.0]], (200, 1)))
+    res_back = SimpleNamespace(frame=frame, entity=res.entity, position=pos, assigned=res.assigned, **vars(agents))
+    assert [(r.relation, r.value, r.start, r.end) for r in unseen_holds(carried, res_back, places)] == [
+        ("held", "agent0", 0, 21), ("at", "basket2", 21, 150), ("held", "agent1", 150, 200)]
     # the holder unseen too (carried through the corridor): the run stands
     res_away = SimpleNamespace(frame=frame, entity=res.entity, position=pos, assigned=np.array(obj, dtype=np.int64))
     assert unseen_holds(runs[:1], res_away, places) == runs[:1]
@@ -173,3 +183,27 @@ def test_held_run_ends_where_the_wrists_leave_the_object() -> None:
     kp[40:, 9:11, :2] = [300.0, 300.0]
     assert hand_releases([StateRun(0, "held", "agent0", 0, T)], res, scene, places, _nearest_place) == [
         StateRun(0, "held", "agent0", 0, T)]
+
+
+def test_person_unseen_for_long_left_when_last_seen() -> None:
+    """A short unseen gap keeps the room; a long one is out of every room from its first
+    frame (not ``gap`` frames later), also at the end of the scene."""
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from queries.exp2_parse import _agent_rooms
+
+    room = SimpleNamespace(contains=lambda xy: np.asarray(xy)[..., 0] < 5.0)
+    seen = [*range(0, 50), *range(70, 100), *range(200, 250)]  # gaps: 19 frames, 99 frames, to the end (50)
+    frames = np.array(seen)
+    res = SimpleNamespace(assigned=np.column_stack([np.zeros(len(seen)), frames, np.ones(len(seen)),
+                                                    np.zeros(len(seen)), np.zeros(len(seen))]).astype(np.int64),
+                          agent_frame=frames, agent=np.zeros(len(seen), dtype=np.int64),
+                          agent_position=np.tile([1.0, 1.0, 0.0], (len(seen), 1)))
+    scene = SimpleNamespace(n_frames=300, world=SimpleNamespace(rooms=[room]))
+    got = _agent_rooms(scene, res, 1, gap=45)[:, 0]
+    assert (got[:100] == 0).all()
+    assert (got[100:200] == -1).all()
+    assert (got[200:250] == 0).all()
+    assert (got[250:] == -1).all()
