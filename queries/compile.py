@@ -33,13 +33,13 @@ SHOW_EXPLAIN = (
 
 #: Rules that collect, for each demanded belief, what it rests on and what was missed.
 EXPLAIN_RULES = """
-xwhy(C,F,T,P) :- believes(C,F,T), P = #max{ P2 : bwhy(C,F,P2,_), P2 <= T }, P >= 0.
-xbecause(C,F,T,W) :- xwhy(C,F,T,P), bwhy(C,F,P,W).
+xwhy(C,F,T,P) :- believes(C,F,T), rep(C,R), P = #max{ P2 : bwhy(R,F,P2,_), P2 <= T }, P >= 0.
+xbecause(C,F,T,W) :- xwhy(C,F,T,P), rep(C,R), bwhy(R,F,P,W).
 xmissed(C,F,T,E,S) :- xwhy(C,F,T,P), key(F,K), effect(E,F2,S), key(F2,K), P <= S, S < T,
                       not all_witness(C,E,S).
 xmissed_by(C,E,S,A) :- xmissed(C,_,_,E,S), chain_agent(C,A), not witnesses(A,E,S).
 xwhere(A,S,R) :- xmissed_by(_,_,S,A), room_of(A,R,S).
-xkept(C,O,X,P) :- xwhy(C,at(O,X),T,_), kept_lookalike(C,O,X,P), P <= T.
+xkept(C,O,X,P) :- xwhy(C,at(O,X),T,_), rep(C,R), kept_lookalike(R,O,X,P), P <= T.
 xreal(F,T) :- xq_real(T), holds(F,T).
 xcause(F,T,E,S) :- xreal(F,T), S = #max{ S2 : effect(_,F,S2), S2 < T }, effect(E,F,S).
 xrealkey(F,T,F2) :- false_about(_,_,F,T), key(F,K), holds(F2,T), key(F2,K).

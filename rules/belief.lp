@@ -2,7 +2,7 @@
 %
 % Defines:   bpoint/2, snap/2, bsnap/3, bv/4, believes/3, final_bv/3, bwhy/4, kept_lookalike/4,
 %            retract/3
-% Reads:     world.lp, perception.lp; communication.lp (heard/4);
+% Reads:     world.lp, perception.lp (bchain/1, rep/2, ...); communication.lp (heard/4);
 %            optional: init_believes/2 (initial beliefs), need/2 (query demand: chain, time),
 %            need_key/3 (demand of one key: chain, key, time), need_raw/2 (need/2 for chains
 %            still to normalise), carried/0 (time 0 continues
@@ -19,6 +19,8 @@
 % where it observes), and in between only the keys an event or a claim changed. Only the
 % observation stage reads earlier beliefs, so only snapshots depend on snapshots; bsnap/3
 % finds the snapshot in force at each time, and believes/3 is read off at demanded times.
+% All of it is computed for representative chains (bchain/1, perception.lp) only; bv/4,
+% bpoint/2, believes/3 and final_bv/3 of another chain are its representative's (rep/2).
 #defined need/2.
 #defined need_raw/2.
 #defined need_key/3.
@@ -26,11 +28,11 @@
 #defined heard/4.
 
 % --- belief points, snapshot points and the snapshot in force at each time ----------
-bpoint(C,0) :- chain(C).
-bpoint(C,T+1) :- all_witness(C,E,T), ok(E,T).
+bpoint(C,0) :- bchain(C).
+bpoint(C,T+1) :- all_witness(C,E,T), bchain(C), ok(E,T).
 bpoint(C,T+1) :- sees_leave(C,_,T).
 bpoint(C,T) :- observing(C,T).
-snap(C,0) :- chain(C).
+snap(C,0) :- bchain(C).
 snap(C,T) :- observing(C,T).
 bsnap(C,T,T) :- snap(C,T).
 bsnap(C,T+1,J) :- bsnap(C,T,J), time(T+1), not snap(C,T+1).
@@ -40,15 +42,15 @@ psnap(C,T,J) :- observing(C,T), T > 0, bsnap(C,T-1,J).
 % --- stage 0: initial beliefs ---------------------------------------------------
 % Every location and room key has a believed value, `unknown` until something is learnt;
 % object state is common knowledge at the start, unless the scenario says otherwise.
-init_key(C,K) :- init_believes(C,F), key(F,K).
-init_mid(C,K,F) :- init_believes(C,F), key(F,K).
-init_mid(C,val(O,K),val(O,K,V)) :- chain(C), init(val(O,K,V)), not init_key(C,val(O,K)), not carried.
-init_mid(C,loc(O),unknown) :- chain(C), object(O), not init_key(C,loc(O)).
-init_mid(C,room(A),unknown) :- chain(C), agent(A), not init_key(C,room(A)).
+init_key(C,K) :- init_believes(C,F), bchain(C), key(F,K).
+init_mid(C,K,F) :- init_believes(C,F), bchain(C), key(F,K).
+init_mid(C,val(O,K),val(O,K,V)) :- bchain(C), init(val(O,K,V)), not init_key(C,val(O,K)), not carried.
+init_mid(C,loc(O),unknown) :- bchain(C), object(O), not init_key(C,loc(O)).
+init_mid(C,room(A),unknown) :- bchain(C), agent(A), not init_key(C,room(A)).
 bv(C,K,V,0) :- init_mid(C,K,V), not observing(C,0).
 
 % --- stage 1: effects of events seen by every agent of the chain ----------------
-bsee(C,F,T+1,saw(E,T)) :- all_witness(C,E,T), effect(E,F,T).
+bsee(C,F,T+1,saw(E,T)) :- all_witness(C,E,T), bchain(C), effect(E,F,T).
 sees_key(C,K,T) :- bsee(C,F,T,_), key(F,K).
 bclear(C,room(A),T+1) :- sees_leave(C,A,T), not sees_key(C,room(A),T+1).
 % --- stage 2: what the chain's last agent was told, unless something was seen ----
@@ -134,17 +136,21 @@ bwhy(C,F,0,initial) :- init_mid(C,_,F), bv(C,_,F,0), F != unknown.
 % At T in the segment of snapshot J: a key's last change at or before T, else J's value.
 need(N,T) :- need_raw(C,T), norm(C,N).
 kname(K) :- key(_,K).
-wantk(C,K,T) :- need(C,T), kname(K).
-wantk(C,K,T) :- need_key(C,K,T).
-wantk(C,K,N) :- chain(C), horizon(N), kname(K).
+wantk(R,K,T) :- need(C,T), rep(C,R), kname(K).
+wantk(R,K,T) :- need_key(C,K,T), rep(C,R).
+wantk(C,K,N) :- bchain(C), horizon(N), kname(K).
 want(C,T) :- wantk(C,_,T).
 wseg(C,T,J) :- want(C,T), bsnap(C,T,J).
 wlast(C,K,T,S) :- wantk(C,K,T), wseg(C,T,J), dkey(C,K,J), S = #max{ S2 : dk(C,K,J,S2), S2 <= T }, S > J.
 wchanged(C,K,T) :- wlast(C,K,T,_).
 bat(C,K,V,T) :- wlast(C,K,T,S), bv(C,K,V,S).
 bat(C,K,V,T) :- wantk(C,K,T), wseg(C,T,J), bv(C,K,V,J), not wchanged(C,K,T).
-believes(C,F,T) :- need(C,T), bat(C,_,F,T), F != unknown.
-believes(C,F,T) :- need_key(C,K,T), bat(C,K,F,T), F != unknown.
+believes(C,F,T) :- need(C,T), rep(C,R), bat(R,_,F,T), F != unknown.
+believes(C,F,T) :- need_key(C,K,T), rep(C,R), bat(R,K,F,T), F != unknown.
 
 % --- the state at the last time point, handed to the next window of a long scenario ---
-final_bv(C,K,V) :- horizon(N), bat(C,K,V,N), V != unknown.
+final_bv(C,K,V) :- horizon(N), rep(C,R), bat(R,K,V,N), V != unknown.
+
+% --- the other chains: their representative's belief points and values -----------------
+bpoint(C,T) :- rep(C,R), C != R, bpoint(R,T).
+bv(C,K,V,T) :- rep(C,R), C != R, bv(R,K,V,T).

@@ -2,7 +2,8 @@
 %
 % Defines:   actor/2, acts/3, event_room/3, witnesses/3, leaves/3, sees_leave/3, lookalike/2, look/2,
 %            chain/1, norm/2, chain_agent/2, chain_first/2, chain_last/2, all_witness/3, all_witness_sub/3,
-%            lookaround/3, obs_site/3, obs_room/3, obs_vals/3, observing/2, content/3
+%            shares/2, rep/2, bchain/1, lookaround/3, obs_site/3, obs_room/3, obs_vals/3, observing/2,
+%            content/3
 % Reads:     world.lp; agent/1, object/1, place/1, room/1, in_room/2, open/1, attr/3;
 %            optional: perception_given/0, saw/3, blind/3, query_chain/1, query_raw/1,
 %            init_believes/2, also_observes/3 (extra observations: chain, site, time)
@@ -93,17 +94,35 @@ all_witness(C,E,T) :- chain(C), all_witness_sub(C,E,T).
 % The implied exit of an agent entering another room is seen like any event: by default
 % from the room left; `saw`/`blind` facts name it as exit(A,R0).
 default_witness(B,exit(A,R0),T) :- leaves(A,R0,T), room_of(B,R0,T).
+
+% --- chains the rules treat alike ------------------------------------------------
+% Everything a chain learns from reaches it through its set of agents (witnessing, look-around,
+% reveal) and its last agent (listening). Chains alike in both, and in the per-chain hooks
+% init_believes/2 and also_observes/3, hold the same beliefs at every time: one of them, the
+% representative (bchain/1, the least term), is computed and rep(C,R) shares it with the others.
+same_last(C1,C2) :- chain_last(C1,L), chain_last(C2,L), C1 != C2.
+agents_differ(C1,C2) :- same_last(C1,C2), chain_agent(C1,A), not chain_agent(C2,A).
+agents_differ(C1,C2) :- agents_differ(C2,C1).
+hooks_differ(C1,C2) :- same_last(C1,C2), init_believes(C1,F), not init_believes(C2,F).
+hooks_differ(C1,C2) :- same_last(C1,C2), also_observes(C1,X,T), not also_observes(C2,X,T).
+hooks_differ(C1,C2) :- hooks_differ(C2,C1).
+shares(C1,C2) :- same_last(C1,C2), not agents_differ(C1,C2), not hooks_differ(C1,C2).
+rep(C,R) :- chain(C), R = #min{ C; C2 : shares(C,C2) }.
+bchain(R) :- rep(_,R).
+
 % Every agent of C saw A leave room R0 for another room at step T.
-sees_leave(C,A,T) :- leaves(A,R0,T), all_witness(C,exit(A,R0),T).
+sees_leave(C,A,T) :- leaves(A,R0,T), all_witness(C,exit(A,R0),T), bchain(C).
 
 % --- observation ------------------------------------------------------------------
+% Observation is computed for representative chains only (bchain/1).
 % Look-around: at 0, and after an agent of C enters R with every agent of C then in R.
 arrives(A,R,T+1) :- ok(enter(A,R),T).
 arrival(R,T) :- arrives(_,R,T).
 all_in(c(A,nil),R,T) :- sub_chain(c(A,nil)), arrival(R,T), room_of(A,R,T).
 all_in(c(A,C),R,T) :- sub_chain(c(A,C)), C != nil, arrival(R,T), room_of(A,R,T), all_in(C,R,T).
-lookaround(C,R,T) :- arrives(A,R,T), chain_agent(C,A), all_in(C,R,T).
-lookaround(C,R,0) :- not carried, chain_first(C,A), room_of(A,R,0), room_of(B,R,0) : chain_agent(C,B).
+lookaround(C,R,T) :- arrives(A,R,T), chain_agent(C,A), all_in(C,R,T), bchain(C).
+lookaround(C,R,0) :- not carried, bchain(C), chain_first(C,A), room_of(A,R,0),
+                      room_of(B,R,0) : chain_agent(C,B).
 obs_site(C,P,T) :- lookaround(C,R,T), in_room(P,R), open(P).
 obs_site(C,B,T) :- lookaround(C,R,T), room_of(B,R,T).
 obs_room(C,R,T) :- lookaround(C,R,T).
@@ -111,9 +130,9 @@ obs_room(C,R,T) :- lookaround(C,R,T).
 obs_site(c(A,nil),P,T+1) :- ok(peek(A,P),T), place(P).
 obs_vals(c(A,nil),O,T+1) :- ok(peek(A,O),T), object(O).
 % Reveal: everyone in the place's room sees into it, together.
-obs_site(C,P,T+1) :- ok(reveal(P),T), all_witness(C,reveal(P),T).
+obs_site(C,P,T+1) :- ok(reveal(P),T), all_witness(C,reveal(P),T), bchain(C).
 % Hook for scenario rule files and video: chain C also observes site X at time point T.
-obs_site(C,X,T) :- also_observes(C,X,T).
+obs_site(C,X,T) :- also_observes(C,X,T), bchain(C).
 observing(C,T) :- obs_site(C,_,T).
 observing(C,T) :- obs_room(C,_,T).
 observing(C,T) :- obs_vals(C,_,T).

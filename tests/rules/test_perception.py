@@ -31,3 +31,13 @@ def test_entering_looks_at_open_places_and_hands_not_closed_ones():
                     "obs_site(c(c,c(a,nil)),c,1)", "obs_site(c(c,c(a,nil)),t,1)",
                     "obs_site(c(c,nil),a,1)", "obs_site(c(c,nil),b,1)", "obs_site(c(c,nil),c,1)",
                     "obs_site(c(c,nil),t,1)"]]
+
+
+def test_chains_alike_in_agents_last_agent_and_hooks_share_one_representative():
+    # [a,b,a] and [b,a] have agents {a,b} and last agent a; [b,a,b] and [a,b] end with b.
+    # [c,a] has an init_believes/2 fact of its own, so it does not share with [a,c,a].
+    chains = ("query_chain(c(a,c(b,c(a,nil)))). query_chain(c(b,c(a,nil))). query_chain(c(a,c(b,nil))). "
+              "query_chain(c(b,c(a,c(b,nil)))). query_chain(c(a,c(c,c(a,nil)))). "
+              "init_believes(c(c,c(a,nil)),at(c1,t)).")
+    got = models(PERCEPTION, BASE + "horizon(0). " + chains, "#show rep(C,R) : rep(C,R), C != R.")
+    assert got == [["rep(c(b,c(a,c(b,nil))),c(a,c(b,nil)))", "rep(c(b,c(a,nil)),c(a,c(b,c(a,nil))))"]]
