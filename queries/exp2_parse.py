@@ -43,6 +43,9 @@ REID = True
 #: within ``PUT_REACH`` metres (horizontal distance to its region); the fusion's own resting
 #: position of an unseen object is a guess (docs/experiment2.md).
 UNSEEN_FRAMES = 60
+#: ... and so do the ``at`` runs that follow it starting within ``UNSEEN_FRAMES`` (the
+#: fusion often has a frame "unknown" before resting the unseen object on a surface).
+FOLLOW_AT = True
 UNSEEN_DETECTIONS = 3
 HAND_FRAMES = 10
 PUT_REACH = 0.35
@@ -207,9 +210,18 @@ def unseen_puts(runs: list[StateRun], res, regions: list[Place]) -> list[StateRu
         if len(rows) == 0:
             continue
         place = _put_place(res.position[rows, :2].mean(axis=0), regions)
-        if place is not None and place != cur.value:
-            log.debug("entity %d: unseen put at frame %d on %s, not %s", cur.entity, cur.start, place, cur.value)
-            out[i] = replace(cur, value=place)
+        if place is None:
+            continue
+        j = i  # the at runs that follow within the unseen window (after an "unknown" flicker) too
+        while (j < len(out) and out[j].entity == cur.entity and out[j].relation == "at"
+               and out[j].start < prev.end + UNSEEN_FRAMES and (j == i or FOLLOW_AT)
+               and np.count_nonzero((frames >= out[j].start) & (frames < out[j].start + UNSEEN_FRAMES))
+               < UNSEEN_DETECTIONS):
+            if out[j].value != place:
+                log.debug("entity %d: unseen put at frame %d on %s, not %s", cur.entity, out[j].start, place,
+                          out[j].value)
+                out[j] = replace(out[j], value=place)
+            j += 1
     return out
 
 

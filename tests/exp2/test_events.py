@@ -207,3 +207,24 @@ def test_person_unseen_for_long_left_when_last_seen() -> None:
     assert (got[100:200] == -1).all()
     assert (got[200:250] == 0).all()
     assert (got[250:] == -1).all()
+
+
+def test_unseen_put_after_an_unknown_flicker_rests_where_last_held() -> None:
+    """The fusion's frame of "unknown" between the held run and its guessed surface does not
+    hide the unseen put: the following at run takes the container too."""
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from kb.fusion import Place
+    from kb.fusion.states import StateRun
+    from queries.exp2_parse import unseen_puts
+
+    places = [Place("table1", 1.7, 1.5, 3.3, 2.5, 0.75), Place("basket1", 4.35, 1.85, 4.65, 2.15, 0.03)]
+    pos = np.tile([4.2, 2.0, 1.0], (40, 1))
+    pos[21:, :] = [3.3, 1.45, 0.75]
+    res = SimpleNamespace(frame=np.arange(40), entity=np.zeros(40, dtype=np.int64), position=pos,
+                          assigned=np.zeros((0, 5), dtype=np.int64))
+    runs = [StateRun(0, "held", "agent0", 0, 20), StateRun(0, "at", "unknown", 20, 21),
+            StateRun(0, "at", "table1", 21, 40)]
+    assert [r.value for r in unseen_puts(runs, res, places)] == ["agent0", "basket1", "basket1"]
