@@ -140,6 +140,10 @@ class FusionConfig:
         A young entity confirmed within ``takeover_gap`` frames of the last sighting of an
         older look-alike, within ``takeover_metres`` of where that one was last and while it
         is unseen, is that older entity (``takeover_metres`` 0: never).
+    attr_memory : float
+        An object's attribute classes are the argmax of its detections' class probabilities
+        summed over the frames it was seen, the past fading by this factor per frame seen
+        (0: the classes of the detection that started it, for good).
     agent_step : float
         Farthest an agent's fused position moves per frame (metres; times one plus the
         frames it was unseen): a jittering box far from a camera moves its floor point by
@@ -181,6 +185,7 @@ class FusionConfig:
     merge_apart: bool = True
     view_spread: float = 0.15
     agent_step: float = 0.12
+    attr_memory: float = 0.98
     takeover_metres: float = 1.5
     takeover_gap: int = 30
     held_z_low: float = 0.0

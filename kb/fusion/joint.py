@@ -77,6 +77,7 @@ class _Entities:
         self.clear_miss = np.zeros(0, dtype=np.int64)  # missing frames with a clear (unoccluded) view
         self.alias = np.zeros(0, dtype=np.int64)  # the entity each was merged into (itself if none)
         self.born = np.zeros(0, dtype=np.int64)  # frame of birth
+        self.votes: np.ndarray | None = None  # (N, K, C) faded sums of attribute class probabilities
         self.first = np.zeros((0, 3))  # position at birth
 
     def __len__(self) -> int:
@@ -222,7 +223,30 @@ class JointFusion(HeldByRules, DuplicateRules):
             self._states(pairs[:, 0], s_pair)
         if not kind:
             self._views_now = (ids, batch.view[props])
+            if self.cfg.attr_memory > 0 and ents.attr.shape[1] and len(ids):
+                self._vote_attributes(ids, tuple(p[props] for p in batch.attr_prob))
         return self._update(ents, ids, pos, batch.feature[props])
+
+    def _vote_attributes(self, ids: np.ndarray, probs: tuple[np.ndarray, ...]) -> None:
+        """Objects' attribute classes: argmax of their detections' class probabilities, summed over time.
+
+        ``probs`` holds one (P, C_k) array per attribute key for the proposals given to ``ids``
+        (P,). Past frames' sums fade by ``attr_memory`` per frame seen, so one misclassified
+        birth detection does not fix an object's class (and its E_Attr and E_C) for good.
+        """
+        objs = self.objects
+        width = max(p.shape[1] for p in probs)
+        votes = objs.votes
+        if votes is None or votes.shape[2] < width or len(votes) < len(objs):
+            grown = np.zeros((len(objs), len(probs), width))
+            if votes is not None:
+                grown[: len(votes), :, : votes.shape[2]] = votes
+            objs.votes = votes = grown
+        seen = np.unique(ids)
+        votes[seen] *= self.cfg.attr_memory
+        for k, p in enumerate(probs):
+            np.add.at(votes[:, k, : p.shape[1]], ids, p)
+            objs.attr[seen, k] = votes[seen, k].argmax(axis=1)
 
     def _states(self, ent: np.ndarray, s_pair: np.ndarray) -> None:
         """Held-by state of each matched object: the state of its cheapest pair (any view)."""
