@@ -59,7 +59,13 @@ HOLDER_SEEN = 0.5
 #: again (whether or not the holder was seen meanwhile), by the agent nearest it then
 #: (within ``TAKER_REACH`` m; else the fusion's holder).
 REFOUND = True
+#: Where an object vanished / was seen again: median over this many sightings.
+SIGHTINGS = 5
 TAKER_REACH = 1.0
+#: A held run right after an at run on a floor container, its object unseen for its first
+#: ``UNSEEN_FRAMES`` frames: still inside until seen (the fusion rests it there for a frame
+#: then keeps it held by the last holder).
+STILL_INSIDE = True
 #: A held object's last sighting is often at hand height beside a floor container, farther
 #: than ``PUT_REACH`` from it: floor containers are accepted up to ``FLOOR_REACH`` m (set
 #: on the development seeds' unseen gaps: objects really in a container were last seen
@@ -244,6 +250,13 @@ def _position(res, entity: int, frame: int) -> np.ndarray | None:  # type: ignor
     return res.position[row[0], :2] if len(row) else None
 
 
+def _sighted(res, entity: int, frames: np.ndarray) -> np.ndarray | None:  # type: ignore[no-untyped-def]
+    """Median floor position (2,) of ``entity`` over ``frames`` (a few sightings: one
+    sighting's fused position can jump to another detection), None if none."""
+    rows = np.flatnonzero((res.entity == entity) & np.isin(res.frame, frames))
+    return np.median(res.position[rows, :2], axis=0) if len(rows) else None
+
+
 def _taker(res, pos: np.ndarray, frame: int, default: str) -> str:  # type: ignore[no-untyped-def]
     """The joint agent nearest ``pos`` at ``frame`` (within ``TAKER_REACH`` m), else ``default``."""
     sel = np.flatnonzero(res.agent_frame == frame)
@@ -267,21 +280,21 @@ def _split_held(run: StateRun, res, obj_frames: np.ndarray, holder_frames: np.nd
     for a, b in zip(seen.tolist(), [*seen[1:].tolist(), run.end], strict=True):
         if b - a - 1 < UNSEEN_FRAMES:
             continue
-        last = _position(res, run.entity, a)
+        last = _sighted(res, run.entity, obj_frames[obj_frames <= a][-SIGHTINGS:])
         if last is None:
             continue
-        if b == run.end:  # put down unseen if the holder was seen meanwhile
+        nxt = obj_frames[obj_frames >= b][:SIGHTINGS]  # seen again at b (in this run or the next)?
+        again = _sighted(res, run.entity, nxt) if len(nxt) and nxt[0] == b else None
+        place = _nearest_place(last, floor, FLOOR_REACH) if REFOUND and floor and again is not None else None
+        if place is not None and _nearest_place(again, floor, FLOOR_REACH) != place:
+            place = None  # seen again elsewhere: carried (hidden by the body)
+        if place is None and b == run.end:  # put down unseen if the holder was seen meanwhile
             gap = np.count_nonzero((holder_frames > a) & (holder_frames < b))
             place = _put_place(last, regions) if gap >= HOLDER_SEEN * (b - a - 1) else None
-        else:  # seen again: carried (hidden by the body) unless beside the container it vanished at
-            again = _position(res, run.entity, b)
-            place = _nearest_place(last, floor, FLOOR_REACH) if REFOUND and floor and again is not None else None
-            if place is not None and _nearest_place(again, floor, FLOOR_REACH) != place:
-                place = None
         if place is None:
             continue
         out += [replace(run, value=holder, start=cur, end=a + 1), StateRun(run.entity, "at", place, a + 1, b)]
-        if b != run.end:
+        if b != run.end and again is not None:
             holder = _taker(res, again, b, run.value)
         cur = b
     if cur < run.end:
@@ -300,8 +313,32 @@ def unseen_holds(runs: list[StateRun], res, regions: list[Place]) -> list[StateR
             continue
         obj_frames = np.unique(obj[obj[:, 4] == r.entity, 1])
         holder_frames = np.unique(ag[ag[:, 4] == int(r.value[5:]), 1])
+        if STILL_INSIDE and out and out[-1].entity == r.entity:
+            r = _still_inside(out, r, res, obj_frames, regions)
+            if r.start >= r.end:
+                continue
         out += _split_held(r, res, obj_frames, holder_frames, regions)
     return out
+
+
+def _still_inside(out: list[StateRun], run: StateRun, res, obj_frames: np.ndarray,  # type: ignore[no-untyped-def]
+                  regions: list[Place]) -> StateRun:
+    """A held run right after an ``at`` run on a floor container whose object is not seen
+    for its first ``UNSEEN_FRAMES`` frames or more: still in the container until it is seen
+    (the ``at`` run in ``out`` is extended), then held by the agent nearest it; returns the
+    held part (the run unchanged otherwise)."""
+    prev = out[-1]
+    floor = {p.name for p in regions if p.z < FLOOR_Z}
+    seen = obj_frames[(obj_frames >= run.start) & (obj_frames < run.end)]
+    first = int(seen[0]) if len(seen) else run.end
+    if prev.relation != "at" or prev.value not in floor or first - run.start < UNSEEN_FRAMES:
+        return run
+    out[-1] = replace(prev, end=first)
+    if first >= run.end:
+        out[-1] = replace(prev, end=run.end)
+        return replace(run, start=run.end)
+    pos = _position(res, run.entity, first)
+    return replace(run, start=first, value=_taker(res, pos, first, run.value) if pos is not None else run.value)
 
 
 def unseen_origins(runs: list[StateRun], res, regions: list[Place]) -> list[StateRun]:  # type: ignore[no-untyped-def]

@@ -127,8 +127,8 @@ def test_held_object_unseen_beside_its_seen_holder_was_put_down() -> None:
     res_back = SimpleNamespace(frame=frame, entity=res.entity, position=pos, assigned=res.assigned, **vars(agents))
     assert [(r.relation, r.value, r.start, r.end) for r in unseen_holds(carried, res_back, places)] == [
         ("held", "agent0", 0, 21), ("at", "basket2", 21, 150), ("held", "agent1", 150, 200)]
-    # the holder unseen too (carried through the corridor): the run stands
-    res_away = SimpleNamespace(frame=frame, entity=res.entity, position=pos, assigned=np.array(obj, dtype=np.int64))
+    # the holder unseen too (carried through the corridor, seen again elsewhere): the run stands
+    res_away = SimpleNamespace(frame=frame, entity=res.entity, position=moved, assigned=np.array(obj, dtype=np.int64))
     assert unseen_holds(runs[:1], res_away, places) == runs[:1]
 
 
