@@ -42,6 +42,8 @@ NEAR_IOU = 0.5  # ... with this IoU
 PREDECESSORS = True
 #: A predecessor's track ends at most this many frames after its successor's birth.
 PREDECESSOR_OVERLAP = 30
+#: A predecessor's track ends at its last detection (the fusion keeps unseen objects alive).
+SEEN_TRACKS = True
 #: Step 3: when the look-alike nearest the believed place has no detection at ``t_q`` (its
 #: box would be drawn), another look-alike on the same place (within ``ON_PLACE`` m of its
 #: region) that has one is answered instead: both rest where the person thinks.
@@ -288,7 +290,8 @@ class BoxQA:
         """The look-alike entity that was last seen nearest where ``obj`` was born, before
         its birth, and whose track ended then (within ``PREDECESSOR_OVERLAP`` frames): the
         same physical object under an earlier identity (a track broken by a carry or an
-        occlusion). None if no look-alike track ended there."""
+        occlusion). None if no look-alike track ended there. A track ends at its last
+        detection (``SEEN_TRACKS``)."""
         names = self.parse.names
         e = names.index(obj)
         rows = np.flatnonzero(self.parse.entity == e)
@@ -300,6 +303,9 @@ class BoxQA:
             if not name or x == e or self.parse.attrs[name] != attrs:
                 continue
             rows_x = self.parse.entity == x
+            seen_x = self._seen_frames(x)
+            if seen_x is not None:  # a track the fusion keeps without detections is over when last seen
+                rows_x &= self.parse.frame <= (seen_x.max() if len(seen_x) else -1)
             sel = np.flatnonzero(rows_x & (self.parse.frame <= born))
             if len(sel) == 0 or self.parse.frame[rows_x].max() > born + PREDECESSOR_OVERLAP:
                 continue  # not live before, or still live after: another object
@@ -308,6 +314,14 @@ class BoxQA:
             if best is None or d < best[0]:
                 best = (d, name)
         return None if best is None else best[1]
+
+    def _seen_frames(self, entity: int) -> np.ndarray | None:
+        """Frames with a detection assigned to ``entity`` (None: no assignments, truth
+        parse, or ``SEEN_TRACKS`` off)."""
+        asg = self.parse.assigned
+        if not SEEN_TRACKS or len(asg) == 0:
+            return None
+        return asg[(asg[:, 2] == 0) & (asg[:, 4] == entity), 1]
 
     def _via_predecessors(self, asks: list[tuple[str, str, int]], places: list[str | None]) -> list[str | None]:
         """For asks without a belief, follow the object's predecessor chain (up to 3 links)."""
