@@ -74,6 +74,15 @@ def _outside(pos: np.ndarray, region: tuple[float, float, float, float]) -> floa
     return float(np.hypot(dx, dy))
 
 
+def _seen_frames(parse: Parse, entity: int) -> np.ndarray | None:
+    """Frames with a detection assigned to ``entity`` (None: no assignments, as in the truth
+    parse, or ``SEEN_TRACKS`` off)."""
+    asg = parse.assigned
+    if not SEEN_TRACKS or len(asg) == 0:
+        return None
+    return asg[(asg[:, 2] == 0) & (asg[:, 4] == entity), 1]
+
+
 def _bottom(box) -> np.ndarray:  # type: ignore[no-untyped-def]
     x, y, w, h = box
     return np.array([x + w / 2.0, y + h], dtype=np.float64)
@@ -303,7 +312,7 @@ class BoxQA:
             if not name or x == e or self.parse.attrs[name] != attrs:
                 continue
             rows_x = self.parse.entity == x
-            seen_x = self._seen_frames(x)
+            seen_x = _seen_frames(self.parse, x)
             if seen_x is not None:  # a track the fusion keeps without detections is over when last seen
                 rows_x &= self.parse.frame <= (seen_x.max() if len(seen_x) else -1)
             sel = np.flatnonzero(rows_x & (self.parse.frame <= born))
@@ -314,14 +323,6 @@ class BoxQA:
             if best is None or d < best[0]:
                 best = (d, name)
         return None if best is None else best[1]
-
-    def _seen_frames(self, entity: int) -> np.ndarray | None:
-        """Frames with a detection assigned to ``entity`` (None: no assignments, truth
-        parse, or ``SEEN_TRACKS`` off)."""
-        asg = self.parse.assigned
-        if not SEEN_TRACKS or len(asg) == 0:
-            return None
-        return asg[(asg[:, 2] == 0) & (asg[:, 4] == entity), 1]
 
     def _via_predecessors(self, asks: list[tuple[str, str, int]], places: list[str | None]) -> list[str | None]:
         """For asks without a belief, follow the object's predecessor chain (up to 3 links)."""

@@ -139,6 +139,30 @@ def test_a_lookalike_still_live_after_the_birth_is_no_predecessor() -> None:
     assert BoxQA._predecessor(SimpleNamespace(parse=parse), "o1") is None
 
 
+def test_a_lookalike_kept_alive_without_detections_is_a_predecessor() -> None:
+    """o0 is last detected at frame 9 and kept by the fusion to frame 99; o1 is born at 50
+    where o0 was: o0 is o1's earlier identity. Detected to frame 99, it is another object."""
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from queries.exp2_parse import Parse
+
+    frame = np.concatenate([np.arange(100), np.arange(50, 100)])
+    entity = np.repeat([0, 1], [100, 50])
+    pos = np.column_stack([np.full(150, 1.0), np.zeros(150), np.full(150, 0.75)])
+    white = {"colour": "white"}
+
+    def parse(last_seen: int) -> Parse:
+        seen = [(0, f, 0, 0, 0) for f in range(last_seen + 1)] + [(0, f, 0, 1, 1) for f in range(50, 100)]
+        return Parse(frame, entity, pos, np.zeros(150, dtype=np.int64), frame[:0], entity[:0], pos[:0],
+                     ("o0", "o1"), (), {"o0": white, "o1": white}, None, "test",
+                     np.array(seen, dtype=np.int64))
+
+    assert BoxQA._predecessor(SimpleNamespace(parse=parse(9)), "o1") == "o0"
+    assert BoxQA._predecessor(SimpleNamespace(parse=parse(99)), "o1") is None
+
+
 def test_drawer_writes_one_picture_per_kind_and_outcome(sally, tmp_path) -> None:
     from queries.cli_exp2 import _drawer
 
