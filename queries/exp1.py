@@ -138,11 +138,16 @@ def fuse_scene(scene, config: FusionConfig, humans: bool = True) -> FusionResult
     """Joint parse graph of a simulated scene; ``humans=False`` drops every person proposal."""
     from queries.fusion_sim import scene_batches, surfaces_of
 
-    cfg = replace(config, surfaces=surfaces_of(scene.world))
+    cfg = replace(config, surfaces=surfaces_of(scene.world), hiding=hiding_of(scene.world))
     fusion = JointFusion(scene.world.cameras, cfg, n_attr=2)
     for t, (objects, agents) in enumerate(scene_batches(scene)):
         fusion.step_batch(t, objects, agents if humans else _empty(agents))
     return fusion.result()
+
+
+def hiding_of(world) -> np.ndarray:  # type: ignore[no-untyped-def]
+    """(S,) bool over :func:`queries.fusion_sim.surfaces_of`'s places: the containers (contents may be unseen)."""
+    return np.array([p.kind == "container" for p in world.places], dtype=bool)
 
 
 class _Index:

@@ -144,6 +144,15 @@ class FusionConfig:
         An object's attribute classes are the argmax of its detections' class probabilities
         summed over the frames it was seen, the past fading by this factor per frame seen
         (0: the classes of the detection that started it, for good).
+    rest_metres, rest_after : float, int
+        A held object seen for ``rest_after`` frames in a row with its position along the ray
+        within ``rest_metres`` of a support surface is put down (0: only by the state energies).
+    hiding : numpy.ndarray
+        (S,) bool over ``surfaces``: places whose contents may be unseen (closed boxes, baskets
+        with walls); empty: none known.
+    stow_after, stow_metres : int, float
+        A held object unseen for ``stow_after`` frames while its holder is seen, last seen within
+        ``stow_metres`` of a ``hiding`` place, is free in that place (0: never).
     agent_step : float
         Farthest an agent's fused position moves per frame (metres; times one plus the
         frames it was unseen): a jittering box far from a camera moves its floor point by
@@ -185,6 +194,11 @@ class FusionConfig:
     merge_apart: bool = True
     view_spread: float = 0.15
     agent_step: float = 0.12
+    rest_metres: float = 0.05
+    rest_after: int = 3
+    hiding: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=bool))
+    stow_after: int = 30
+    stow_metres: float = 0.6
     attr_memory: float = 0.98
     takeover_metres: float = 1.5
     takeover_gap: int = 30

@@ -113,6 +113,9 @@ class DuplicateRules:
             arr[a] = arr[b]
         if objs.feat is not None:
             objs.feat[a] = objs.feat[b]
+        objs.attr[a] = objs.attr[b]
+        if objs.votes is not None and len(objs.votes) > max(a, b):
+            objs.votes[a] = objs.votes[b]
         objs.hits[a] += objs.hits[b]
         objs.alive[b] = False
         objs.alias[b] = a

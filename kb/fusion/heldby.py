@@ -80,6 +80,70 @@ class HeldByRules:
         log.debug("held objects %s re-identified where put down", ent)
         return np.concatenate([pairs, got]), cols[rest]
 
+    def _at_rest(self, ent: np.ndarray, s_pair: np.ndarray, held: np.ndarray, free: np.ndarray) -> np.ndarray:
+        """(P,) states of the matched pairs, with held objects seen resting on a surface put down.
+
+        A held pair whose position along the ray (``held``, (P, 3)) is within ``rest_metres`` of
+        where the ray meets a support surface (``free``, (P, 3)) shows the object on that surface;
+        after ``rest_after`` such frames in a row it is free, although its holder may still be
+        within reach (otherwise an object put down next to a person stays held until the person
+        walks off).
+        """
+        objs, sf = self.objects, self.cfg.surfaces
+        if len(sf) == 0 or len(ent) == 0:
+            return s_pair
+        on_surface = ((free[:, None, 0] >= sf[None, :, 0]) & (free[:, None, 0] <= sf[None, :, 2])
+                      & (free[:, None, 1] >= sf[None, :, 1]) & (free[:, None, 1] <= sf[None, :, 3])
+                      & (np.abs(free[:, None, 2] - sf[None, :, 4]) < 1e-6)).any(axis=1)  # fmt: skip
+        rests = (s_pair > 0) & on_surface & (np.linalg.norm(held - free, axis=1) <= self.cfg.rest_metres)
+        any_rest = np.zeros(len(objs), dtype=bool)
+        any_rest[ent[rests]] = True
+        seen = np.zeros(len(objs), dtype=bool)
+        seen[ent] = True
+        objs.rest[seen] = np.where(any_rest[seen], objs.rest[seen] + 1, 0)
+        down = rests & (objs.rest[ent] >= self.cfg.rest_after)
+        if not down.any():
+            return s_pair
+        out = s_pair.copy()
+        out[(objs.rest[ent] >= self.cfg.rest_after) & (s_pair > 0)] = 0
+        objs.rest[ent[down]] = 0
+        log.debug("held objects %s seen at rest: put down", np.unique(ent[down]))
+        return out
+
+    def _stow(self, seen: np.ndarray) -> None:
+        """Held objects last seen at a container and unseen since, while their holder is seen, are in it.
+
+        A cup put into a closed box (or a basket whose walls hide it) is not seen again until
+        someone takes it out; without this rule it stays held by its last holder and travels
+        with them. An object held and unseen for ``stow_after`` frames, whose holder is seen
+        this frame, and whose last seen position was within ``stow_metres`` of a place marked
+        in ``hiding``, is free in that place (at its centre): re-identified by appearance when
+        it shows again.
+        """
+        objs, agents, cfg = self.objects, self.agents, self.cfg
+        cand = np.flatnonzero((objs.holder > 0) & ~seen & objs.alive & (objs.missing >= cfg.stow_after))
+        if len(cand) == 0:
+            return
+        cand = cand[agents.missing[objs.holder[cand] - 1] == 0]
+        places = np.flatnonzero(cfg.hiding)
+        if len(cand) == 0 or len(places) == 0:
+            return
+        sf = cfg.surfaces[places]
+        p = objs.seen_at[cand]
+        dx = np.maximum(np.maximum(sf[None, :, 0] - p[:, None, 0], p[:, None, 0] - sf[None, :, 2]), 0.0)
+        dy = np.maximum(np.maximum(sf[None, :, 1] - p[:, None, 1], p[:, None, 1] - sf[None, :, 3]), 0.0)
+        d = np.hypot(dx, dy)
+        best = d.argmin(axis=1)
+        ok = d[np.arange(len(cand)), best] <= cfg.stow_metres
+        if not ok.any():
+            return
+        ent, place = cand[ok], sf[best[ok]]
+        objs.holder[ent] = 0
+        objs.origin[ent] = np.nan
+        objs.taker[ent] = 0
+        objs.pos[ent] = np.column_stack([(place[:, 0] + place[:, 2]) / 2, (place[:, 1] + place[:, 3]) / 2, place[:, 4]])
+        log.debug("held objects %s put into a hiding place, unseen", ent)
+
     def _carry(self, seen: np.ndarray) -> None:
         """Held objects not seen this frame travel with their holder."""
         objs, agents = self.objects, self.agents

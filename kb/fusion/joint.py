@@ -78,6 +78,8 @@ class _Entities:
         self.alias = np.zeros(0, dtype=np.int64)  # the entity each was merged into (itself if none)
         self.born = np.zeros(0, dtype=np.int64)  # frame of birth
         self.votes: np.ndarray | None = None  # (N, K, C) faded sums of attribute class probabilities
+        self.rest = np.zeros(0, dtype=np.int64)  # consecutive frames a held object was seen at rest
+        self.seen_at = np.zeros((0, 3))  # position when last seen
         self.first = np.zeros((0, 3))  # position at birth
 
     def __len__(self) -> int:
@@ -86,6 +88,8 @@ class _Entities:
     def add(self, pos: np.ndarray, feat: np.ndarray, attr: np.ndarray, frame: int = 0) -> np.ndarray:
         first = len(self.pos)
         self.born = np.concatenate([self.born, np.full(len(pos), frame, dtype=np.int64)])
+        self.rest = np.concatenate([self.rest, np.zeros(len(pos), dtype=np.int64)])
+        self.seen_at = np.concatenate([self.seen_at, pos])
         self.first = np.concatenate([self.first, pos])
         self.pos = np.concatenate([self.pos, pos])
         self.feat = feat.copy() if self.feat is None else np.concatenate([self.feat, feat])
@@ -165,6 +169,8 @@ class JointFusion(HeldByRules, DuplicateRules):
         self._assign(frame, agents, 1, kappa_prev)
         seen = self._assign(frame, objects, 0, kappa_prev)
         self._carry(seen)
+        if self.cfg.stow_after > 0 and len(self.cfg.hiding):
+            self._stow(seen)
         self._take(seen, *self._clear_and_visible(agents))
         if self.cfg.merge_dist > 0:
             self._merge()
@@ -220,6 +226,9 @@ class JointFusion(HeldByRules, DuplicateRules):
                 s_pair = self._sticky(pairs[:, 0], s_pair, world_held[pairs[:, 1]])
             hp = np.flatnonzero(s_pair > 0)
             pos[hp] = oc.held_points(pairs[hp, 0], pairs[hp, 1])
+            if self.cfg.rest_after > 0:
+                s_pair = self._at_rest(pairs[:, 0], s_pair, pos[: len(pairs)], world[pairs[:, 1]])
+                pos[: len(pairs)] = np.where(s_pair[:, None] > 0, pos[: len(pairs)], world[pairs[:, 1]])
             self._states(pairs[:, 0], s_pair)
         if not kind:
             self._views_now = (ids, batch.view[props])
@@ -337,6 +346,7 @@ class JointFusion(HeldByRules, DuplicateRules):
         elif ents is self.agents and self.cfg.agent_step > 0 and len(ids):
             mean = _limited_step(ents.pos, mean, self.cfg.agent_step * (1 + ents.missing))
         ents.pos[seen] = mean[seen]
+        ents.seen_at[seen] = mean[seen]
         if ents.feat is not None and ents.feat.shape[1] and len(ids):
             pooled = np.zeros_like(ents.feat)
             np.add.at(pooled, ids, feat)
