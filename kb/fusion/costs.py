@@ -349,7 +349,7 @@ def object_cost(x: CostInputs, cfg: FusionConfig) -> ObjectCost:
     state = np.zeros(cost.shape, dtype=np.int64)
     # the held option is forbidden wherever no agent is within reach: only those columns
     near_cols = near.nonzero()[0]
-    band = held_band(cfg, expected, x.missing) if cfg.held_z_speed > 0 else None
+    band = held_band(cfg, expected, x.missing) if cfg.held_z_speed > 0 and held.any() else None
     if len(near_cols):
         d_held = _finite(sp.spatial.distance.cdist(expected, world_held[near_cols]))
         rows = np.flatnonzero(held) if band is not None else np.zeros(0, np.int64)

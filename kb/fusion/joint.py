@@ -54,7 +54,10 @@ def _limited_step(prev: np.ndarray, new: np.ndarray, limit: np.ndarray) -> np.nd
     is cut to ``limit`` (horizontally; heights are kept).
     """
     step = new[:, :2] - prev[:, :2]
-    length = np.linalg.norm(step, axis=1)
+    sq = np.einsum("ij,ij->i", step, step)
+    if not (sq > limit * limit).any():
+        return new
+    length = np.sqrt(sq)
     scale = np.minimum(1.0, limit / np.maximum(length, 1e-12))
     out = new.copy()
     out[:, :2] = prev[:, :2] + step * scale[:, None]
@@ -225,7 +228,8 @@ class JointFusion(HeldByRules, DuplicateRules):
             if self.cfg.sticky_holder:
                 s_pair = self._sticky(pairs[:, 0], s_pair, world_held[pairs[:, 1]])
             hp = np.flatnonzero(s_pair > 0)
-            pos[hp] = oc.held_points(pairs[hp, 0], pairs[hp, 1])
+            if len(hp):
+                pos[hp] = oc.held_points(pairs[hp, 0], pairs[hp, 1])
             if self.cfg.rest_after > 0:
                 s_pair = self._at_rest(pairs[:, 0], s_pair, pos[: len(pairs)], world[pairs[:, 1]])
                 pos[: len(pairs)] = np.where(s_pair[:, None] > 0, pos[: len(pairs)], world[pairs[:, 1]])
@@ -251,11 +255,12 @@ class JointFusion(HeldByRules, DuplicateRules):
             if votes is not None:
                 grown[: len(votes), :, : votes.shape[2]] = votes
             objs.votes = votes = grown
-        seen = np.unique(ids)
+        seen = np.zeros(len(votes), dtype=bool)
+        seen[ids] = True
         votes[seen] *= self.cfg.attr_memory
         for k, p in enumerate(probs):
             np.add.at(votes[:, k, : p.shape[1]], ids, p)
-            objs.attr[seen, k] = votes[seen, k].argmax(axis=1)
+        objs.attr[seen] = votes[seen].argmax(axis=2)
 
     def _states(self, ent: np.ndarray, s_pair: np.ndarray) -> None:
         """Held-by state of each matched object: the state of its cheapest pair (any view)."""
