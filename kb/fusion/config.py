@@ -153,6 +153,10 @@ class FusionConfig:
     stow_after, stow_metres : int, float
         A held object unseen for ``stow_after`` frames while its holder is seen, last seen within
         ``stow_metres`` of a ``hiding`` place, is free in that place (0: never).
+    reid_walk : float
+        An object is re-identified no farther from where it was last seen than ``reach`` +
+        ``gate`` + ``reid_walk`` x ``max_speed`` per frame since (a held cup missed for one frame
+        is not a look-alike's detection across the room; 0: anywhere).
     agent_step : float
         Farthest an agent's fused position moves per frame (metres; times one plus the
         frames it was unseen): a jittering box far from a camera moves its floor point by
@@ -194,6 +198,7 @@ class FusionConfig:
     merge_apart: bool = True
     view_spread: float = 0.15
     agent_step: float = 0.12
+    reid_walk: float = 2.0
     rest_metres: float = 0.05
     rest_after: int = 3
     hiding: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=bool))

@@ -289,10 +289,15 @@ class JointFusion(HeldByRules, DuplicateRules):
             return pairs, cols
         penalty = np.zeros(len(idx))
         if not kind:  # free and recently seen: only lifted, within reach of where it rested
-            lost = (ents.holder[idx] > 0) | (ents.missing[idx] >= self.cfg.reid_after)
+            cfg = self.cfg
+            lost = (ents.holder[idx] > 0) | (ents.missing[idx] >= cfg.reid_after)
             d = np.linalg.norm(ents.pos[idx, None, :2] - world[None, cols, :2], axis=2)
-            penalty = np.where(lost, np.where(ents.holder[idx] > 0, 0.0, self.cfg.reid_penalty), 0.0)[:, None]
-            penalty = np.where(lost[:, None] | (d <= self.cfg.reach + self.cfg.gate), penalty, np.inf)
+            penalty = np.where(lost, np.where(ents.holder[idx] > 0, 0.0, cfg.reid_penalty), 0.0)[:, None]
+            penalty = np.where(lost[:, None] | (d <= cfg.reach + cfg.gate), penalty, np.inf)
+            if cfg.reid_walk > 0:  # no farther from where it was last seen than a person walks since
+                far = cfg.reach + cfg.gate + cfg.reid_walk * cfg.max_speed * (1 + ents.missing[idx])
+                d_seen = np.linalg.norm(ents.seen_at[idx, None, :2] - world[None, cols, :2], axis=2)
+                penalty = np.where(d_seen <= far[:, None], penalty, np.inf)
         gate = self.cfg.agent_appearance_gate if kind else self.cfg.appearance_gate
         ent, col = reidentify(ents.feat, ents.pos, idx, penalty, batch.feature[cols], world[cols], gate,
                               self.cfg.reid_metres, self.cfg.new_entity_cost)  # fmt: skip
