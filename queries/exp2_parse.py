@@ -30,10 +30,15 @@ log = logging.getLogger(__name__)
 __all__ = ["Parse", "parse_from_fusion", "parse_from_truth", "places_of"]
 
 PELVIS = 18
-#: Held runs shorter than this that end at their starting place could be dropped (fusion
-#: only). 90 frames was tried on the development scenes of dataset seed 0 and did not help
-#: (single-view true belief 0.88 -> 0.89, false belief 0.05 -> 0.00), so it is off.
-NOOP_FRAMES = 0
+#: Held runs shorter than this that end at their starting place are dropped (fusion only:
+#: a person passing a table, the fusion's phantom take and put back). 90 frames was tried
+#: on the development scenes of dataset seed 0 and did not help, so it was off (0); with
+#: exits at the last sighting (``AGENT_GAP_FROM_START``) a person leaving while the fusion
+#: had a passer-by "hold" the cups was told they were held (single-view fig3_twin_cups, dev
+#: seeds 1 and 3: false belief 0.94 -> 0.44 and 0.56 -> 0.06), and 30 frames restores it
+#: (0.94, 0.56); a real take and put back on one place lasts longer (emptying a milk box
+#: holds it for 45+ frames).
+NOOP_FRAMES = 30
 #: Re-identify people by appearance before extracting events (see queries/exp2_reid.py).
 REID = True
 #: Unseen put-downs: an ``at`` run right after a ``held`` run with fewer than
