@@ -157,6 +157,10 @@ class FusionConfig:
         An object is re-identified no farther from where it was last seen than ``reach`` +
         ``gate`` + ``reid_walk`` x ``max_speed`` per frame since (a held cup missed for one frame
         is not a look-alike's detection across the room; 0: anywhere).
+    ray_join : float
+        An unmatched object detection whose ray passes within this many metres of an entity
+        matched in another view this frame (and of the same look) is that entity's (its world
+        point met the wrong surface; 0: never).
     agent_step : float
         Farthest an agent's fused position moves per frame (metres; times one plus the
         frames it was unseen): a jittering box far from a camera moves its floor point by
@@ -198,6 +202,7 @@ class FusionConfig:
     merge_apart: bool = True
     view_spread: float = 0.15
     agent_step: float = 0.12
+    ray_join: float = 0.1
     reid_walk: float = 2.0
     rest_metres: float = 0.05
     rest_after: int = 3

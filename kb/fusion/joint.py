@@ -210,6 +210,10 @@ class JointFusion(HeldByRules, DuplicateRules):
         pairs, unmatched = resolve_views(cost, batch.view, missed, new, frame=frame)
         ok = np.isfinite(world[unmatched, 0]) & (batch.score[unmatched] >= self.cfg.birth_score)
         unmatched = unmatched[ok]
+        joined = np.zeros((0, 2), np.int64)
+        if not kind and self.cfg.ray_join > 0 and len(unmatched) and len(pairs) and oc is not None:
+            joined, unmatched = self._ray_join(pairs, unmatched, batch, oc)
+            pairs = np.concatenate([pairs, joined])
         n_matched = len(pairs)
         if not kind and self.cfg.reclaim:
             pairs, unmatched = self._reclaim(pairs, unmatched, world, tolerance, batch.feature)
@@ -234,6 +238,10 @@ class JointFusion(HeldByRules, DuplicateRules):
                 s_pair = self._at_rest(pairs[:, 0], s_pair, pos[: len(pairs)], world[pairs[:, 1]])
                 pos[: len(pairs)] = np.where(s_pair[:, None] > 0, pos[: len(pairs)], world[pairs[:, 1]])
             self._states(pairs[:, 0], s_pair)
+        if len(joined):  # a joined detection's world point is off: it takes its entity's other row's
+            n0 = n_matched - len(joined)
+            first = {e: i for i, e in reversed(list(enumerate(pairs[:n0, 0].tolist())))}
+            pos[n0:n_matched] = pos[[first[e] for e in joined[:, 0].tolist()]]
         if not kind:
             self._views_now = (ids, batch.view[props])
             if self.cfg.attr_memory > 0 and ents.attr.shape[1] and len(ids):
@@ -261,6 +269,41 @@ class JointFusion(HeldByRules, DuplicateRules):
         for k, p in enumerate(probs):
             np.add.at(votes[:, k, : p.shape[1]], ids, p)
         objs.attr[seen] = votes[seen].argmax(axis=2)
+
+    def _ray_join(self, pairs: np.ndarray, cols: np.ndarray, batch: ViewBatch,
+                  oc) -> tuple[np.ndarray, np.ndarray]:  # type: ignore[no-untyped-def]  # fmt: skip
+        """Unmatched object proposals whose ray passes an entity matched in another view this frame.
+
+        A detection's ray can meet the wrong surface first (a cup at a shelf's edge seen over a
+        table), so its world point is far from the object although another view places it
+        well: such a proposal is that entity's, if its ray passes within ``ray_join`` metres of
+        the entity's position and the pair passes the appearance gate (one proposal per entity
+        and view). Returns the (K, 2) joined pairs and the proposals still unmatched.
+        """
+        ent_m, view_m = pairs[:, 0], batch.view[pairs[:, 1]]
+        cand = np.unique(ent_m)
+        p = self.objects.pos[cand]  # (C, 3)
+        c, d = oc.centre[cols], oc.ray[cols]  # (U, 3)
+        rel = p[:, None, :] - c[None, :, :]
+        s = np.einsum("cuk,uk->cu", rel, d) / np.einsum("uk,uk->u", d, d)[None, :]
+        dist = np.linalg.norm(rel - np.maximum(s, 0.0)[:, :, None] * d[None, :, :], axis=2)
+        in_view = np.zeros((len(cand), len(cols)), dtype=bool)  # already has a proposal of that view
+        pos_of = {e: i for i, e in enumerate(cand.tolist())}
+        for e, v in zip(ent_m.tolist(), view_m.tolist(), strict=True):
+            in_view[pos_of[e]] |= batch.view[cols] == v
+        dist[in_view | ~(dist <= self.cfg.ray_join)] = np.inf
+        far = appearance_gate(None if self.objects.feat is None else self.objects.feat[cand], batch.feature[cols],
+                              self.cfg.appearance_gate)  # fmt: skip
+        if far is not None:
+            dist[far] = np.inf
+        if not np.isfinite(dist).any():
+            return np.zeros((0, 2), np.int64), cols
+        got = resolve_identities(dist, 0.0, self.cfg.ray_join)
+        if len(got.pairs) == 0:
+            return np.zeros((0, 2), np.int64), cols
+        joined = np.column_stack([cand[got.pairs[:, 0]], cols[got.pairs[:, 1]]]).astype(np.int64)
+        log.debug("objects %s joined by their rays", joined[:, 0])
+        return joined, np.delete(cols, got.pairs[:, 1])
 
     def _states(self, ent: np.ndarray, s_pair: np.ndarray) -> None:
         """Held-by state of each matched object: the state of its cheapest pair (any view)."""
