@@ -30,7 +30,7 @@
 % --- belief points, snapshot points and the snapshot in force at each time ----------
 bpoint(C,0) :- bchain(C).
 bpoint(C,T+1) :- all_witness(C,E,T), bchain(C), ok(E,T).
-bpoint(C,T+1) :- sees_leave(C,_,T).
+bpoint(C,T+1) :- sees_leave(C,A,T).
 bpoint(C,T) :- observing(C,T).
 snap(C,0) :- bchain(C).
 snap(C,T) :- observing(C,T).
@@ -51,7 +51,7 @@ bv(C,K,V,0) :- init_mid(C,K,V), not observing(C,0).
 
 % --- stage 1: effects of events seen by every agent of the chain ----------------
 bsee(C,F,T+1,saw(E,T)) :- all_witness(C,E,T), bchain(C), effect(E,F,T).
-sees_key(C,K,T) :- bsee(C,F,T,_), key(F,K).
+sees_key(C,K,T) :- bsee(C,F,T,W), key(F,K).
 bclear(C,room(A),T+1) :- sees_leave(C,A,T), not sees_key(C,room(A),T+1).
 % --- stage 2: what the chain's last agent was told, unless something was seen ----
 left_seen(C,room(A),T+1) :- sees_leave(C,A,T).
@@ -59,18 +59,18 @@ bhear(C,F,T+1,Why) :- heard(C,F,T,Why), key(F,K), not sees_key(C,K,T+1), not lef
 bnew(C,F,T,Why) :- bsee(C,F,T,Why).
 bnew(C,F,T,Why) :- bhear(C,F,T,Why).
 touched(C,K,T) :- sees_key(C,K,T).
-touched(C,K,T) :- bhear(C,F,T,_), key(F,K).
+touched(C,K,T) :- bhear(C,F,T,W), key(F,K).
 touched(C,K,T) :- bclear(C,K,T).
 % Between snapshots a belief changes only by these new values: dk(C,K,J,T) says key K
 % changed at T, in the segment of snapshot J; dlast/4 is its last change there.
-bv(C,K,F,T) :- bnew(C,F,T,_), key(F,K), not observing(C,T).
+bv(C,K,F,T) :- bnew(C,F,T,W), key(F,K), not observing(C,T).
 bv(C,K,unknown,T) :- bclear(C,K,T), not observing(C,T).
 dk(C,K,J,T) :- touched(C,K,T), not observing(C,T), bsnap(C,T,J).
-dkey(C,K,J) :- dk(C,K,J,_).
+dkey(C,K,J) :- dk(C,K,J,T).
 dlast(C,K,J,T) :- dkey(C,K,J), T = #max{ S : dk(C,K,J,S) }.
 % Mid beliefs at an observation (before it): the new values, and for keys nothing touched
 % then, their last change since the previous snapshot, or else that snapshot's value.
-mid(C,K,F,T) :- bnew(C,F,T,_), key(F,K), observing(C,T).
+mid(C,K,F,T) :- bnew(C,F,T,W), key(F,K), observing(C,T).
 mid(C,K,unknown,T) :- bclear(C,K,T), observing(C,T).
 mid(C,K,V,T) :- psnap(C,T,J), dlast(C,K,J,S), bv(C,K,V,S), not touched(C,K,T).
 mid(C,K,V,T) :- psnap(C,T,J), bv(C,K,V,J), not dkey(C,K,J), not touched(C,K,T).
@@ -79,8 +79,8 @@ mid(C,K,V,0) :- init_mid(C,K,V).
 % --- stage 3: observation against the real state --------------------------------
 % Every condition below is positive in the beliefs (negation only of facts about the
 % world), so the grounder computes beliefs outright, point after point.
-site_fluent(at(O,P),O,P) :- key(at(O,P),_).
-site_fluent(held(O,A),O,A) :- key(held(O,A),_).
+site_fluent(at(O,P),O,P) :- key(at(O,P),K).
+site_fluent(held(O,A),O,A) :- key(held(O,A),K).
 % A location belief whose site the chain now looks at.
 looks_at(C,O,X,T) :- obs_site(C,X,T), mid(C,loc(O),F,T), site_fluent(F,O,X).
 % Confirmed: the object is there. Kept: a look-alike stands there instead (people see
@@ -102,16 +102,16 @@ not_taken(C,O,O2,Y,T) :- free(C,O,T), seen_at(C,O,Y,T), lookalike(O,O2), O2 != O
 learnt(C,O,F,Y,T) :- free(C,O,T), seen_at(C,O,Y,T), site_fluent(F,O,Y),
                      not_taken(C,O,O2,Y,T) : lookalike(O,O2), O2 != O.
 unseen(C,O,T) :- free(C,O,T), not seen_obj(C,O,T).
-seen_obj(C,O,T) :- seen_at(C,O,_,T).
+seen_obj(C,O,T) :- seen_at(C,O,Y,T).
 
 % --- beliefs at each snapshot: bv(C,Key,Value,T), Value a fluent or unknown -----------
 % Locations, when observing.
 bv(C,loc(O),F,T) :- confirmed(C,O,T), mid(C,loc(O),F,T).
-bv(C,loc(O),F,T) :- kept_lookalike(C,O,_,T), mid(C,loc(O),F,T).
+bv(C,loc(O),F,T) :- kept_lookalike(C,O,X,T), mid(C,loc(O),F,T).
 bv(C,loc(O),F,T) :- observing(C,T), mid(C,loc(O),F,T), site_fluent(F,O,X), not obs_site(C,X,T).
-bv(C,loc(O),F,T) :- learnt(C,O,F,_,T).
+bv(C,loc(O),F,T) :- learnt(C,O,F,Y,T).
 bv(C,loc(O),unknown,T) :- unseen(C,O,T).
-bv(C,loc(O),unknown,T) :- free(C,O,T), takes_for(C,O,_,T).
+bv(C,loc(O),unknown,T) :- free(C,O,T), takes_for(C,O,Y,T).
 % Room presence, when observing: who is in the looked-at room, and who is not where believed.
 looked_room_value(C,in(B,R),T) :- obs_room(C,R,T), agent(B).
 seen_in(C,B,R,T) :- obs_room(C,R,T), room_of(B,R,T).
@@ -120,32 +120,32 @@ bv(C,room(B),unknown,T) :- mid(C,room(B),in(B,R),T), obs_room(C,R,T), not room_o
 bv(C,room(B),V,T) :- observing(C,T), mid(C,room(B),V,T), not seen_in(C,B,_,T),
                      not looked_room_value(C,V,T).
 % State, when observing: a peeked object's values replace the believed ones.
-peeked_key(C,val(O,K),T) :- obs_vals(C,O,T), holds(val(O,K,_),T).
+peeked_key(C,val(O,K),T) :- obs_vals(C,O,T), holds(val(O,K,V),T).
 bv(C,val(O,K),F,T) :- observing(C,T), mid(C,val(O,K),F,T), not peeked_key(C,val(O,K),T).
 bv(C,val(O,K),val(O,K,V),T) :- obs_vals(C,O,T), holds(val(O,K,V),T).
 
 % --- why each belief is held from its point -----------------------------------------
-bwhy(C,F,T,Why) :- bnew(C,F,T,Why), bv(C,_,F,T).
-bwhy(C,F,T,observed(Y,T)) :- learnt(C,_,F,Y,T).
+bwhy(C,F,T,Why) :- bnew(C,F,T,Why), key(F,K), bv(C,K,F,T).
+bwhy(C,F,T,observed(Y,T)) :- learnt(C,O,F,Y,T).
 bwhy(C,in(B,R),T,observed(R,T)) :- seen_in(C,B,R,T), not mid(C,room(B),in(B,R),T).
 bwhy(C,val(O,K,V),T,peeked(O,T)) :- obs_vals(C,O,T), holds(val(O,K,V),T), not mid(C,val(O,K),val(O,K,V),T).
-bwhy(C,F,0,initial) :- init_mid(C,_,F), bv(C,_,F,0), F != unknown.
+bwhy(C,F,0,initial) :- init_mid(C,K,F), bv(C,K,F,0), F != unknown.
 
 % --- beliefs at demanded times (queries, the last time point) ------------------------
 % need(C,T) demands every key, need_key(C,K,T) one key (a query about one object or agent).
 % At T in the segment of snapshot J: a key's last change at or before T, else J's value.
 need(N,T) :- need_raw(C,T), norm(C,N).
-kname(K) :- key(_,K).
+kname(K) :- key(F,K).
 wantk(R,K,T) :- need(C,T), rep(C,R), kname(K).
 wantk(R,K,T) :- need_key(C,K,T), rep(C,R).
 wantk(C,K,N) :- bchain(C), horizon(N), kname(K).
-want(C,T) :- wantk(C,_,T).
+want(C,T) :- wantk(C,K,T).
 wseg(C,T,J) :- want(C,T), bsnap(C,T,J).
 wlast(C,K,T,S) :- wantk(C,K,T), wseg(C,T,J), dkey(C,K,J), S = #max{ S2 : dk(C,K,J,S2), S2 <= T }, S > J.
-wchanged(C,K,T) :- wlast(C,K,T,_).
+wchanged(C,K,T) :- wlast(C,K,T,S).
 bat(C,K,V,T) :- wlast(C,K,T,S), bv(C,K,V,S).
 bat(C,K,V,T) :- wantk(C,K,T), wseg(C,T,J), bv(C,K,V,J), not wchanged(C,K,T).
-believes(C,F,T) :- need(C,T), rep(C,R), bat(R,_,F,T), F != unknown.
+believes(C,F,T) :- need(C,T), rep(C,R), bat(R,K,F,T), F != unknown.
 believes(C,F,T) :- need_key(C,K,T), rep(C,R), bat(R,K,F,T), F != unknown.
 
 % --- the state at the last time point, handed to the next window of a long scenario ---

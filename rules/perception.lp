@@ -86,7 +86,7 @@ chain_last(C,A) :- sub(C,c(A,nil)).
 
 % Every agent of chain C witnessed event E at step T (for every suffix of a chain, from the
 % last agent outwards).
-sub_chain(R) :- sub(_,R).
+sub_chain(R) :- sub(C,R).
 all_witness_sub(c(A,nil),E,T) :- sub_chain(c(A,nil)), witnesses(A,E,T).
 all_witness_sub(c(A,R),E,T) :- sub_chain(c(A,R)), R != nil, witnesses(A,E,T), all_witness_sub(R,E,T).
 all_witness(C,E,T) :- chain(C), all_witness_sub(C,E,T).
@@ -108,7 +108,7 @@ hooks_differ(C1,C2) :- same_last(C1,C2), also_observes(C1,X,T), not also_observe
 hooks_differ(C1,C2) :- hooks_differ(C2,C1).
 shares(C1,C2) :- same_last(C1,C2), not agents_differ(C1,C2), not hooks_differ(C1,C2).
 rep(C,R) :- chain(C), R = #min{ C; C2 : shares(C,C2) }.
-bchain(R) :- rep(_,R).
+bchain(R) :- rep(C,R).
 
 % Every agent of C saw A leave room R0 for another room at step T.
 sees_leave(C,A,T) :- leaves(A,R0,T), all_witness(C,exit(A,R0),T), bchain(C).
@@ -117,7 +117,7 @@ sees_leave(C,A,T) :- leaves(A,R0,T), all_witness(C,exit(A,R0),T), bchain(C).
 % Observation is computed for representative chains only (bchain/1).
 % Look-around: at 0, and after an agent of C enters R with every agent of C then in R.
 arrives(A,R,T+1) :- ok(enter(A,R),T).
-arrival(R,T) :- arrives(_,R,T).
+arrival(R,T) :- arrives(A,R,T).
 all_in(c(A,nil),R,T) :- sub_chain(c(A,nil)), arrival(R,T), room_of(A,R,T).
 all_in(c(A,C),R,T) :- sub_chain(c(A,C)), C != nil, arrival(R,T), room_of(A,R,T), all_in(C,R,T).
 lookaround(C,R,T) :- arrives(A,R,T), chain_agent(C,A), all_in(C,R,T), bchain(C).
@@ -133,11 +133,11 @@ obs_vals(c(A,nil),O,T+1) :- ok(peek(A,O),T), object(O).
 obs_site(C,P,T+1) :- ok(reveal(P),T), all_witness(C,reveal(P),T), bchain(C).
 % Hook for scenario rule files and video: chain C also observes site X at time point T.
 obs_site(C,X,T) :- also_observes(C,X,T), bchain(C).
-observing(C,T) :- obs_site(C,_,T).
-observing(C,T) :- obs_room(C,_,T).
-observing(C,T) :- obs_vals(C,_,T).
+observing(C,T) :- obs_site(C,X,T).
+observing(C,T) :- obs_room(C,R,T).
+observing(C,T) :- obs_vals(C,O,T).
 
 % What is really at a site (a place, or an agent's hands) at T, when someone looks.
-looked_at(X,T) :- obs_site(_,X,T).
+looked_at(X,T) :- obs_site(C,X,T).
 content(X,O,T) :- looked_at(X,T), holds(at(O,X),T).
 content(X,O,T) :- looked_at(X,T), holds(held(O,X),T).

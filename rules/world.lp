@@ -28,37 +28,37 @@ key(val(O,K,V), val(O,K)) :- value(O,K,V).
 
 % Mutable values are those the scenario mentions: initial ones and those set later.
 value(O,K,V) :- init(val(O,K,V)).
-value(O,K,V) :- happens(set(_,O,K,V),_).
+value(O,K,V) :- happens(set(A,O,K,V),T).
 value(O,K,V) :- happens(tell(_,_,val(O,K,V)),_).
 value(O,K,V) :- happens(announce(_,val(O,K,V)),_).
 value(O,K,V) :- init_believes(_,val(O,K,V)).
 
 % --- the initial state: an agent not placed in a room is in no room -----------
 holds(F,0) :- init(F).
-placed(A) :- init(in(A,_)).
+placed(A) :- init(in(A,R)).
 holds(out(A),0) :- agent(A), not placed(A).
 
 % --- where things are at T (only for the agents and objects events name) --------
 room_of(A,R,T) :- holds(in(A,R),T).
 asks(A,O,T) :- happens(take(A,O),T).
-asks(A,O,T) :- happens(move(A,O,_),T).
-asks(A,O1,T) :- happens(swap(A,O1,_),T).
-asks(A,O2,T) :- happens(swap(A,_,O2),T).
-asks(A,O,T) :- happens(set(A,O,_,_),T).
+asks(A,O,T) :- happens(move(A,O,P),T).
+asks(A,O1,T) :- happens(swap(A,O1,O2),T).
+asks(A,O2,T) :- happens(swap(A,O1,O2),T).
+asks(A,O,T) :- happens(set(A,O,K,V),T).
 asks(A,O,T) :- happens(peek(A,O),T), object(O).
 asks(A,O,T) :- happens(reach(A,O),T).
-asks_place(A,P,T) :- happens(put(A,_,P),T).
-asks_place(A,P,T) :- happens(move(A,_,P),T).
+asks_place(A,P,T) :- happens(put(A,O,P),T).
+asks_place(A,P,T) :- happens(move(A,O,P),T).
 asks_place(A,P,T) :- happens(peek(A,P),T), place(P).
 % O is at a place in A's room (positive), or provably not (the complement).
 on_place_here(A,O,T) :- asks(A,O,T), holds(in(A,R),T), holds(at(O,P),T), in_room(P,R).
 off_place_here(A,O,T) :- asks(A,O,T), holds(out(A),T).
 off_place_here(A,O,T) :- asks(A,O,T), holds(in(A,R),T), holds(at(O,P),T), not in_room(P,R).
-off_place_here(A,O,T) :- asks(A,O,T), holds(held(O,_),T).
+off_place_here(A,O,T) :- asks(A,O,T), holds(held(O,B),T).
 % Within reach: at a place in A's room, or in A's hands.
 within_reach(A,O,T) :- on_place_here(A,O,T).
 within_reach(A,O,T) :- asks(A,O,T), holds(held(O,A),T).
-not_held_by(A,O,T) :- asks(A,O,T), holds(at(O,_),T).
+not_held_by(A,O,T) :- asks(A,O,T), holds(at(O,P),T).
 not_held_by(A,O,T) :- asks(A,O,T), holds(held(O,B),T), B != A.
 out_of_reach(A,O,T) :- off_place_here(A,O,T), not_held_by(A,O,T).
 % A place in A's room, or provably not.
@@ -76,7 +76,7 @@ failed(exit(A,R),T,not_in(A,R)) :- happens(exit(A,R),T), holds(in(A,R0),T), R0 !
 ok(take(A,O),T) :- happens(take(A,O),T), on_place_here(A,O,T).
 failed(take(A,O),T,out_of_reach(O)) :- happens(take(A,O),T), off_place_here(A,O,T).
 ok(put(A,O,P),T) :- happens(put(A,O,P),T), holds(held(O,A),T), place_here(A,P,T).
-failed(put(A,O,P),T,not_holding(O)) :- happens(put(A,O,P),T), holds(at(O,_),T).
+failed(put(A,O,P),T,not_holding(O)) :- happens(put(A,O,P),T), holds(at(O,Q),T).
 failed(put(A,O,P),T,not_holding(O)) :- happens(put(A,O,P),T), holds(held(O,B),T), B != A.
 failed(put(A,O,P),T,place_elsewhere(P)) :- happens(put(A,O,P),T), place_elsewhere(A,P,T).
 ok(move(A,O,P),T) :- happens(move(A,O,P),T), within_reach(A,O,T), place_here(A,P,T).
@@ -94,7 +94,7 @@ ok(peek(A,X),T) :- happens(peek(A,X),T), within_reach(A,X,T).
 failed(peek(A,X),T,out_of_reach(X)) :- happens(peek(A,X),T), out_of_reach(A,X,T).
 ok(reach(A,O),T) :- happens(reach(A,O),T), within_reach(A,O,T).
 failed(reach(A,O),T,out_of_reach(O)) :- happens(reach(A,O),T), out_of_reach(A,O,T).
-ok(announce(A,F),T) :- happens(announce(A,F),T), room_of(A,_,T).
+ok(announce(A,F),T) :- happens(announce(A,F),T), room_of(A,R,T).
 failed(announce(A,F),T,not_in_a_room(A)) :- happens(announce(A,F),T), holds(out(A),T).
 ok(tell(A,B,F),T) :- happens(tell(A,B,F),T).
 ok(reveal(P),T) :- happens(reveal(P),T).
@@ -119,14 +119,14 @@ mentions(move(A,O,P),loc(O),T) :- happens(move(A,O,P),T).
 mentions(swap(A,O1,O2),loc(O1),T) :- happens(swap(A,O1,O2),T).
 mentions(swap(A,O1,O2),loc(O2),T) :- happens(swap(A,O1,O2),T).
 mentions(set(A,O,K,V),val(O,K),T) :- happens(set(A,O,K,V),T).
-mentioned(K,T) :- mentions(_,K,T).
-holds(F,T+1) :- effect(_,F,T).
+mentioned(K,T) :- mentions(E,K,T).
+holds(F,T+1) :- effect(E,F,T).
 % The state at the last time point, handed to the next window of a long scenario.
 final_holds(F) :- horizon(N), holds(F,N).
 holds(F,T+1) :- holds(F,T), key(F,K), not mentioned(K,T), time(T+1).
 % A key mentioned at T keeps its value when every event mentioning it failed: checked
 % directly when one event mentions it (the usual case), else over all of them.
 mentions_count(K,T,N) :- mentioned(K,T), N = #count{ E : mentions(E,K,T) }.
-kept(K,T) :- mentions_count(K,T,1), mentions(E,K,T), failed(E,T,_).
+kept(K,T) :- mentions_count(K,T,1), mentions(E,K,T), failed(E,T,W).
 kept(K,T) :- mentions_count(K,T,N), N > 1, failed(E,T,_) : mentions(E,K,T).
 holds(F,T+1) :- kept(K,T), holds(F,T), key(F,K), time(T+1).
