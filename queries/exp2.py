@@ -263,8 +263,8 @@ def _helping_picks(scene, rng, n: int, cands: list | None = None) -> list[tuple[
 
 def needs_state(scene, a: int, x: int, t: int) -> bool:  # type: ignore[no-untyped-def]
     """Whether the helping answer depends on objects' mutable state (a milk box emptied):
-    :func:`gt_should_give` differs when states are ignored. The simulator's detector reports
-    no content, so such an answer cannot be read from the detections."""
+    :func:`gt_should_give` differs when states are ignored. From the detections such an
+    answer needs the milk boxes' ``content`` readings (queries/exp2_state.py)."""
     return gt_should_give(scene, a, x, t) != gt_should_give(scene, a, x, t, states=False)
 
 
