@@ -161,6 +161,9 @@ class FusionConfig:
         An unmatched object detection whose ray passes within this many metres of an entity
         matched in another view this frame (and of the same look) is that entity's (its world
         point met the wrong surface; 0: never).
+    pick_after : int
+        Frames in a row a seen free object's cheapest pairs must be held ones before it is
+        held (1: at once); a person passing a table no longer "takes" a cup for a few frames.
     agent_step : float
         Farthest an agent's fused position moves per frame (metres; times one plus the
         frames it was unseen): a jittering box far from a camera moves its floor point by
@@ -202,6 +205,7 @@ class FusionConfig:
     merge_apart: bool = True
     view_spread: float = 0.15
     agent_step: float = 0.12
+    pick_after: int = 3
     ray_join: float = 0.1
     reid_walk: float = 2.0
     rest_metres: float = 0.05

@@ -82,6 +82,7 @@ class _Entities:
         self.born = np.zeros(0, dtype=np.int64)  # frame of birth
         self.votes: np.ndarray | None = None  # (N, K, C) faded sums of attribute class probabilities
         self.rest = np.zeros(0, dtype=np.int64)  # consecutive frames a held object was seen at rest
+        self.pick = np.zeros(0, dtype=np.int64)  # consecutive frames a free object's pairs voted held
         self.seen_at = np.zeros((0, 3))  # position when last seen
         self.first = np.zeros((0, 3))  # position at birth
 
@@ -92,6 +93,7 @@ class _Entities:
         first = len(self.pos)
         self.born = np.concatenate([self.born, np.full(len(pos), frame, dtype=np.int64)])
         self.rest = np.concatenate([self.rest, np.zeros(len(pos), dtype=np.int64)])
+        self.pick = np.concatenate([self.pick, np.zeros(len(pos), dtype=np.int64)])
         self.seen_at = np.concatenate([self.seen_at, pos])
         self.first = np.concatenate([self.first, pos])
         self.pos = np.concatenate([self.pos, pos])
@@ -312,6 +314,10 @@ class JointFusion(HeldByRules, DuplicateRules):
         np.maximum.at(held_votes, ent, s_pair)
         seen = np.zeros(len(holder), dtype=bool)
         seen[ent] = True
+        if self.cfg.pick_after > 1:  # free -> held only after pick_after frames in a row voting held
+            objs = self.objects
+            objs.pick = np.where(seen & (holder == 0) & (held_votes > 0), objs.pick + 1, np.where(seen, 0, objs.pick))
+            held_votes[(holder == 0) & (objs.pick < self.cfg.pick_after)] = 0
         picked = seen & (holder == 0) & (held_votes > 0)
         self.objects.origin[picked] = self.objects.pos[picked]
         holder[seen] = held_votes[seen]

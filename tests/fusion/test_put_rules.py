@@ -92,3 +92,14 @@ def test_no_hiding_place_keeps_it_held():
     cup = _cup1_id(res)
     rows = {int(f): i for i, (f, e) in enumerate(zip(res.frame, res.entity, strict=True)) if e == cup}
     assert res.holder[rows[99]] > 0
+
+
+def test_pick_needs_pick_after_frames_in_a_row():
+    fusion = JointFusion(CAMERAS, FusionConfig(pick_after=3), n_attr=0)
+    fusion.objects.add(np.array([[1.0, 0.6, TABLE_Z]]), np.zeros((1, 0)), np.zeros((1, 0), np.int64))
+    one, held, free = np.array([0]), np.array([1]), np.array([0])
+    for s in (held, held, free, held, held):  # a person passing: two frames, a break, two more
+        fusion._states(one, s)
+        assert fusion.objects.holder[0] == 0
+    fusion._states(one, held)  # the third in a row
+    assert fusion.objects.holder[0] == 1
