@@ -264,7 +264,33 @@ def _state_events(o: str, runs: list[StateRun], readings: Sequence[StateReadings
     return state, events
 
 
-def _object_events(parsed: ParsedScene, min_frames: int, noop_frames: int
+def _present_holders(parsed: ParsedScene, runs: list[StateRun]) -> list[StateRun]:
+    """Held runs whose holder is not in the room of the place the object is put on: held by an
+    agent who is there then (:func:`_nearest_actor`), if that agent was also in the room the
+    object was taken from (or it was held from the start); the rule base would fail the put
+    (a tracker's sticky holder: the person who held it first and has left)."""
+    out = list(runs)
+    last = len(parsed.agent_room) - 1
+    for i in range(len(out) - 1):
+        h, nxt = out[i], out[i + 1]
+        if h.relation != "held" or nxt.relation != "at" or h.value not in parsed.agents:
+            continue
+        room = parsed.rooms.index(parsed.places[nxt.value].room)
+        if parsed.agent_room[min(nxt.start, last), parsed.agents.index(h.value)] == room:
+            continue
+        who = _nearest_actor(parsed, nxt.value, min(nxt.start, last))
+        if who is None:
+            continue
+        if i > 0 and out[i - 1].relation == "at":
+            origin = parsed.rooms.index(parsed.places[out[i - 1].value].room)
+            if parsed.agent_room[min(h.start, last), parsed.agents.index(who)] != origin:
+                continue
+        log.debug("%s put at frame %d by %s, not %s (not in the room)", h.entity, nxt.start, who, h.value)
+        out[i] = StateRun(h.entity, "held", who, h.start, h.end)
+    return out
+
+
+def _object_events(parsed: ParsedScene, min_frames: int, noop_frames: int, present_holders: bool = False
                    ) -> tuple[list[Term], list[tuple[int, Term, float]], dict[str, dict[str, str]]]:
     names = tuple(parsed.objects)
     init: list[Term] = []
@@ -280,6 +306,8 @@ def _object_events(parsed: ParsedScene, min_frames: int, noop_frames: int
         runs = _smooth(sorted(runs, key=lambda r: r.start), min_frames, noop_frames)
         if not runs:
             continue
+        if present_holders:
+            runs = _present_holders(parsed, runs)
         if o not in parsed.states and parsed.readings.get(o):
             state, s_events = _state_events(o, runs, parsed.readings[o])
             perceived[o] = state
@@ -310,17 +338,19 @@ def _nearest_actor(parsed: ParsedScene, place: str, frame: int) -> str | None:
     return min(here) if here else None
 
 
-def extract_events(parsed: ParsedScene, min_frames: int = 10, noop_frames: int = 0) -> Extraction:
+def extract_events(parsed: ParsedScene, min_frames: int = 10, noop_frames: int = 0,
+                   present_holders: bool = False) -> Extraction:
     """The scenario of a parsed scene: one step per event, in frame order.
 
     Object state runs and room runs shorter than ``min_frames`` are treated as tracking
     flicker and merged into their neighbours before events are read off; with
     ``noop_frames``, a held run shorter than that which ends where it began (same place) is
     dropped too (a take and put back that moved nothing). State readings are voted on the
-    smoothed runs (:func:`_state_events`).
+    smoothed runs (:func:`_state_events`). ``present_holders``: a put by a holder who is not
+    in the place's room is given to someone who is (:func:`_present_holders`).
     """
     a_init, a_events = _agent_events(parsed, min_frames)
-    o_init, o_events, perceived = _object_events(parsed, min_frames, noop_frames)
+    o_init, o_events, perceived = _object_events(parsed, min_frames, noop_frames, present_holders)
     states = {**{o: kv for o, kv in perceived.items() if kv}, **parsed.states}
     placed = {str(t.args[0]) for t in o_init}
     s_events = [(f, Term("set", (a, o, k, v)), 1.0) for f, a, o, k, v in parsed.sets if o in placed]

@@ -228,3 +228,19 @@ def test_unseen_put_after_an_unknown_flicker_rests_where_last_held() -> None:
     runs = [StateRun(0, "held", "agent0", 0, 20), StateRun(0, "at", "unknown", 20, 21),
             StateRun(0, "at", "table1", 21, 40)]
     assert [r.value for r in unseen_puts(runs, res, places)] == ["agent0", "basket1", "basket1"]
+
+
+def test_put_by_a_holder_who_left_is_by_the_person_in_the_room() -> None:
+    """The tracker's holder of a box has left the room when it is put down; the person who
+    is in the room then (and was there when it was taken) put it."""
+    T = 200
+    room = np.zeros((T, 2), dtype=np.int64)
+    room[50:, 0] = -1  # sally leaves at 50
+    runs = (StateRun(0, "at", "box", 0, 40), StateRun(0, "held", "sally", 40, 120),
+            StateRun(0, "at", "basket", 120, 201))
+    places = {"basket": PlaceSpec("room1", True), "box": PlaceSpec("room1", False)}
+    parsed = ParsedScene("t", {"o0": {"kind": "ball"}}, runs, ("sally", "anne"), room, ("room1",), places)
+    got = [str(e.term) for e in extract_events(parsed, present_holders=True).scenario.events]
+    assert got == ["take(anne,o0)", "exit(sally,room1)", "put(anne,o0,basket)"]
+    assert [str(e.term) for e in extract_events(parsed).scenario.events] == [
+        "take(sally,o0)", "exit(sally,room1)", "put(sally,o0,basket)"]
