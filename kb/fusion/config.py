@@ -164,6 +164,10 @@ class FusionConfig:
     pick_after : int
         Frames in a row a seen free object's cheapest pairs must be held ones before it is
         held (1: at once); a person passing a table no longer "takes" a cup for a few frames.
+    held_rows_held : bool
+        When some views' pairs of an object are held ones and others free, the free rows are
+        placed along their ray like the held ones (not on the surface the ray meets), so the
+        averaged position is a hand position.
     agent_step : float
         Farthest an agent's fused position moves per frame (metres; times one plus the
         frames it was unseen): a jittering box far from a camera moves its floor point by
@@ -205,6 +209,7 @@ class FusionConfig:
     merge_apart: bool = True
     view_spread: float = 0.15
     agent_step: float = 0.12
+    held_rows_held: bool = True
     pick_after: int = 3
     ray_join: float = 0.1
     reid_walk: float = 2.0

@@ -239,6 +239,12 @@ class JointFusion(HeldByRules, DuplicateRules):
             if self.cfg.rest_after > 0:
                 s_pair = self._at_rest(pairs[:, 0], s_pair, pos[: len(pairs)], world[pairs[:, 1]])
                 pos[: len(pairs)] = np.where(s_pair[:, None] > 0, pos[: len(pairs)], world[pairs[:, 1]])
+            if self.cfg.held_rows_held:  # an object held by its other views' pairs is not on a surface here
+                state_of = np.zeros(len(ents), dtype=np.int64)
+                np.maximum.at(state_of, pairs[:, 0], s_pair)
+                mixed = np.flatnonzero((s_pair == 0) & (state_of[pairs[:, 0]] > 0))
+                if len(mixed):
+                    pos[mixed] = oc.held_points(pairs[mixed, 0], pairs[mixed, 1])
             self._states(pairs[:, 0], s_pair)
         if len(joined):  # a joined detection's world point is off: it takes its entity's other row's
             n0 = n_matched - len(joined)
