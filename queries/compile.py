@@ -20,7 +20,7 @@ from kb.facts import chain_term, symbol_to_value
 from queries.language import FLUENTS, QTerm, Query, split_believes
 
 __all__ = ["EXPLAIN_RULES", "SHOW_ANSWERS", "SHOW_DIRECT", "SHOW_EXPLAIN", "chain_choices", "compile_parts",
-           "compile_query", "direct_demand", "is_direct", "match_direct", "plain", "query_chains"]
+           "compile_query", "direct_demand", "is_direct", "match_direct", "plain", "plain_text", "query_chains"]
 
 SHOW_ANSWERS = "#show answer/2. #show failed/3."
 #: What direct queries are answered from (beliefs exist only where demanded).
@@ -143,15 +143,25 @@ def plain(sym: clingo.Symbol) -> Plain:
     """A shown fluent (or any symbol) in a form cheap to match: its text for a constant,
     ``(name, arg, ...)`` for a term of constants; the symbol itself otherwise (nested
     terms, strings)."""
-    text = str(sym)
+    got = plain_text(str(sym))
+    return sym if got is None else got
+
+
+def plain_text(text: str) -> str | tuple[str, ...] | None:
+    """:func:`plain` of the symbol spelled ``text`` (as clingo prints it), or None where
+    :func:`plain` keeps the symbol itself (nested terms, strings, tuples).
+
+    >>> plain_text("at(cup,table)"), plain_text("nil"), plain_text("at(cup,f(x))")
+    (('at', 'cup', 'table'), 'nil', None)
+    """
     if '"' in text:
-        return sym
+        return None
     start = text.find("(")
     if start < 0:
         return text
     inner = text[start + 1:-1]
     if start == 0 or "(" in inner:
-        return sym
+        return None
     return (text[:start], *inner.split(","))
 
 
@@ -176,21 +186,22 @@ def match_direct(query: Query, time: int, agents: Sequence[str],
 
 
 def _unify(term: QTerm, value: Plain, bound: dict[str, str]) -> dict[str, str] | None:
-    """``bound`` extended so that ``term`` matches ``value``, or None."""
-    if isinstance(value, clingo.Symbol):
-        return _unify_symbol(term, value, bound)
+    """``bound`` extended so that ``term`` matches ``value``, or None. ``value`` is a fluent or
+    one of its arguments as :func:`plain` gives it (text or tuple), or a symbol (nested terms,
+    strings), matched alike: a variable binds to the value's text as users write it."""
     if term.kind == "var":
         if term.name.startswith("_"):
             return bound
-        text = value if isinstance(value, str) else f"{value[0]}({','.join(value[1:])})"
+        text = value if isinstance(value, str) else _value_text(value)
         if term.name in bound:
             return bound if bound[term.name] == text else None
         return {**bound, term.name: text}
     if term.kind == "const":
-        return bound if value == term.name else None
-    if isinstance(value, str) or value[0] != term.name or len(value) != len(term.args) + 1:
+        return bound if (value if isinstance(value, str) else _value_text(value)) == term.name else None
+    parts = _parts(value)
+    if parts is None or parts[0] != term.name or len(parts[1]) != len(term.args):
         return None
-    for arg, sub in zip(term.args, value[1:], strict=True):
+    for arg, sub in zip(term.args, parts[1], strict=True):
         got = _unify(arg, sub, bound)
         if got is None:
             return None
@@ -198,24 +209,24 @@ def _unify(term: QTerm, value: Plain, bound: dict[str, str]) -> dict[str, str] |
     return bound
 
 
-def _unify_symbol(term: QTerm, sym: clingo.Symbol, bound: dict[str, str]) -> dict[str, str] | None:
-    if term.kind == "var":
-        if term.name.startswith("_"):
-            return bound
-        value = symbol_to_value(sym)
-        if term.name in bound:
-            return bound if bound[term.name] == value else None
-        return {**bound, term.name: value}
-    if term.kind == "const":
-        return bound if symbol_to_value(sym) == term.name else None
-    if sym.type != clingo.SymbolType.Function or sym.name != term.name or len(sym.arguments) != len(term.args):
+def _value_text(value: Plain) -> str:
+    """A value's text as users write it (strings unquoted)."""
+    if isinstance(value, str):
+        return value
+    if isinstance(value, tuple):
+        return f"{value[0]}({','.join(value[1:])})"
+    return symbol_to_value(value)
+
+
+def _parts(value: Plain) -> tuple[str, Sequence[Plain]] | None:
+    """``(name, arguments)`` of a compound value; None for a constant or a number."""
+    if isinstance(value, str):
         return None
-    for arg, sub in zip(term.args, sym.arguments, strict=True):
-        got = _unify_symbol(arg, sub, bound)
-        if got is None:
-            return None
-        bound = got
-    return bound
+    if isinstance(value, tuple):
+        return value[0], value[1:]
+    if value.type != clingo.SymbolType.Function:
+        return None
+    return value.name, value.arguments
 
 
 def compile_parts(index: int, query: Query, time: int) -> tuple[str, ...]:

@@ -9,6 +9,7 @@
 from __future__ import annotations
 
 import logging
+import re
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
@@ -18,11 +19,11 @@ import networkx as nx
 from kb.errors import QuerySyntaxError
 from kb.facts import chain_agents, scenario_facts, symbol_to_term, symbol_to_value
 from kb.graph import build_graph
-from kb.model import ObjectSpec, Scenario
+from kb.model import ObjectSpec, Scenario, Term
 from kb.persist import read_kb_file, write_kb_file
 from kb.scenario import load_scenario, validate
 from queries.compile import (EXPLAIN_RULES, SHOW_ANSWERS, SHOW_DIRECT, SHOW_EXPLAIN, compile_parts, direct_demand,
-                             is_direct, match_direct, plain, Plain, query_chains)
+                             is_direct, match_direct, plain, plain_text, Plain, query_chains)
 from queries.explain import Explanation, explain_answer
 from queries.language import Query, check_query, parse_query
 from rules.loader import RuleFile, core_rules, load_rule_file, parse_rule_text
@@ -163,13 +164,18 @@ class KB:
 
     def _carry(self, part: Scenario, result: SolveResult, start: int, end: int) -> Scenario:
         """The next window's starting point: real state and beliefs at ``end``."""
-        init = tuple(symbol_to_term(a.arguments[0]) for a in result.atoms if a.name == "final_holds")
-        beliefs = tuple((chain_agents(a.arguments[0]), symbol_to_term(a.arguments[2]))
-                        for a in result.atoms if a.name == "final_bv")
+        init, beliefs = [], []
+        for atom in result.atoms:
+            text = str(atom)
+            if text.startswith("final_holds("):
+                got = _term(text[12:-1])
+                init.append(symbol_to_term(atom.arguments[0]) if got is None else got)
+            elif text.startswith("final_bv("):
+                beliefs.append(_carried_belief(atom, text))
         objects = {n: ObjectSpec(o.appearance, {}) for n, o in part.objects.items()}
         reaches = tuple((str(a.arguments[0]), str(a.arguments[1]))
                         for a in result.atoms if a.name == "final_reach")
-        return replace(part, objects=objects, init=init, beliefs=beliefs,  # type: ignore[arg-type]
+        return replace(part, objects=objects, init=tuple(init), beliefs=tuple(beliefs),  # type: ignore[arg-type]
                        carried_reaches=reaches)
 
     def _collect(self, result: SolveResult, parsed: list[Query], times: list[int], mine: list[int],
@@ -178,6 +184,16 @@ class KB:
         beliefs: dict[tuple[str, int], list[Plain]] = {}
         real: dict[int, list[Plain]] = {}
         for atom in result.atoms:
+            text = str(atom)
+            if text.startswith(("believes(", "holds(")):
+                got = _split_shown(text)
+                if got is not None:
+                    chain, fluent, time = got
+                    if chain is None:
+                        real.setdefault(time, []).append(fluent)
+                    else:
+                        beliefs.setdefault((chain, time), []).append(fluent)
+                    continue
             name = atom.name
             if name == "believes" or name == "holds":
                 args = atom.arguments
@@ -209,6 +225,75 @@ class KB:
                 f"(last time point {horizon})")
         return query
 
+
+
+def _chain_end(text: str, pos: int) -> int:
+    """The end of the chain term ``c(A1,c(A2,...nil))`` of names starting at ``text[pos]``
+    (-1 if there is none: the caller then reads the symbol instead)."""
+    depth = 0
+    while text.startswith("c(", pos):
+        pos = text.find(",", pos) + 1
+        if pos == 0:
+            return -1
+        depth += 1
+    end = pos + 3 + depth
+    return end if depth and text[pos:end] == "nil" + ")" * depth else -1
+
+
+def _split_shown(text: str) -> tuple[str | None, Plain, int] | None:
+    """``(chain, fluent, time)`` of a shown ``believes(C,F,T)`` (``holds(F,T)``: chain None),
+    read from the atom's text, with the fluent as :func:`~queries.compile.plain` gives it;
+    None for anything else (nested terms, strings, other arities): read the symbol.
+
+    >>> _split_shown("believes(c(anne,c(sally,nil)),at(m,box),4)")
+    ('c(anne,c(sally,nil))', ('at', 'm', 'box'), 4)
+    >>> _split_shown("holds(in(anne,room),0)"), _split_shown("holds(a,b,0)")
+    ((None, ('in', 'anne', 'room'), 0), None)
+    """
+    head, _, tail = text.rpartition(",")
+    if not tail.endswith(")") or not tail[:-1].isdigit():
+        return None
+    chain: str | None = None
+    if head.startswith("holds("):
+        fluent = head[6:]
+    else:
+        end = _chain_end(head, 9)
+        if end < 0 or head[end:end + 1] != ",":
+            return None
+        chain, fluent = head[9:end], head[end + 1:]
+    flat = fluent.find(")") == len(fluent) - 1 if "(" in fluent else "," not in fluent
+    got = plain_text(fluent) if flat else None
+    return None if got is None else (chain, got, int(tail[:-1]))
+
+
+def _term(text: str) -> Term | str | int | None:
+    """:func:`~kb.facts.symbol_to_term` of a flat term spelled ``text`` (None otherwise)."""
+    got = plain_text(text) if "(" not in text[text.find("(") + 1:] else None
+    if got is None:
+        return None
+    parts = (got,) if isinstance(got, str) else got[1:]
+    if not all(_NAME.fullmatch(p) for p in parts) or (isinstance(got, tuple) and not _NAME.fullmatch(got[0])):
+        return None
+    if isinstance(got, str):
+        return int(got) if got[0] in "-0123456789" else got
+    return Term(got[0], tuple(int(a) if a[0] in "-0123456789" else a for a in got[1:]))
+
+
+_NAME = re.compile(r"[a-z_][A-Za-z0-9_']*|-?[0-9]+")
+
+
+def _carried_belief(atom: clingo.Symbol, text: str) -> tuple[tuple[str, ...], Term | str | int]:
+    """``(chain agents, value)`` of a ``final_bv(C,K,V)`` atom spelled ``text``."""
+    end = _chain_end(text, 9)
+    key_end = text.find("),", end) if end > 0 and text[end:end + 1] == "," else -1
+    key = text[end + 1:key_end + 1]
+    value = _term(text[key_end + 2:-1]) if key_end > 0 and _term(key) is not None else None
+    if value is None:
+        return chain_agents(atom.arguments[0]), symbol_to_term(atom.arguments[2])
+    return tuple(_CHAIN_AGENT.findall(text, 9, end)), value
+
+
+_CHAIN_AGENT = re.compile(r"c\(([^,()]+),")
 
 
 def _shifted(atom: clingo.Symbol, offset: int) -> clingo.Symbol:
