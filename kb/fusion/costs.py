@@ -152,6 +152,19 @@ def ray_points(c: np.ndarray, d: np.ndarray, e: np.ndarray, z_lo: np.ndarray, z_
     return c[None, :, :] + s[:, :, None] * d[None, :, :]
 
 
+def _pair_points(c: np.ndarray, d: np.ndarray, e: np.ndarray, z_lo: np.ndarray, z_hi: np.ndarray) -> np.ndarray:
+    """(P, 3) :func:`ray_points` of pairs: ray p (``c``, ``d`` (P, 3)) against position ``e[p]`` and band p."""
+    dd = np.einsum("ij,ij->i", d, d)
+    s = np.einsum("ij,ij->i", e - c, d) / np.maximum(dd, 1e-12)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s_a = (z_lo - c[:, 2]) / d[:, 2]
+        s_b = (z_hi - c[:, 2]) / d[:, 2]
+    lo = np.maximum(np.fmin(s_a, s_b), 0.0)
+    hi = np.fmax(s_a, s_b)
+    s = np.where((hi > lo) & (z_lo <= z_hi), np.clip(s, lo, hi), np.nan)
+    return c + s[:, None] * d
+
+
 def held_band(cfg: FusionConfig, expected: np.ndarray, missing: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(N,), (N,) heights (metres) a held detection of each object may be at: its expected height
     give or take ``held_z_speed`` per frame since it was last seen, at most ``held_z_step``,
@@ -195,11 +208,10 @@ class ObjectCost:
         if self.held_band is None or self.centre is None or self.ray is None or self.expected is None:
             return out
         lo, hi = self.held_band
-        for i, (e, c) in enumerate(zip(ent.tolist(), col.tolist(), strict=True)):
-            if not self.was_held[e]:
-                continue
-            out[i] = ray_points(self.centre[c : c + 1], self.ray[c : c + 1], self.expected[e : e + 1],
-                                lo[e : e + 1], hi[e : e + 1])[0, 0]  # fmt: skip
+        rows = np.flatnonzero(self.was_held[ent])
+        if len(rows):  # pair by pair: ray_points' (N, M) computation on the diagonal
+            e, c = ent[rows], col[rows]
+            out[rows] = _pair_points(self.centre[c], self.ray[c], self.expected[e], lo[e], hi[e])
         bad = ~np.isfinite(out[:, 0])
         out[bad] = self.world_held[col[bad]]
         return out

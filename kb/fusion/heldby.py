@@ -92,6 +92,9 @@ class HeldByRules:
         objs, sf = self.objects, self.cfg.surfaces
         if len(sf) == 0 or len(ent) == 0:
             return s_pair
+        if not (s_pair > 0).any():  # no held pair: every seen object's count restarts
+            objs.rest[ent] = 0
+            return s_pair
         on_surface = ((free[:, None, 0] >= sf[None, :, 0]) & (free[:, None, 0] <= sf[None, :, 2])
                       & (free[:, None, 1] >= sf[None, :, 1]) & (free[:, None, 1] <= sf[None, :, 3])
                       & (np.abs(free[:, None, 2] - sf[None, :, 4]) < 1e-6)).any(axis=1)  # fmt: skip

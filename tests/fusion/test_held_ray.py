@@ -80,3 +80,17 @@ def test_held_points_of_free_objects_are_the_hand_plane_points():
         pytest.skip("no free object in this frame")
     col = np.zeros(len(free), np.int64)
     assert np.array_equal(oc.held_points(free, col), oc.world_held[col], equal_nan=True)
+
+
+@pytest.mark.parametrize("seed", range(10))
+def test_pair_points_are_ray_points_on_the_diagonal(seed):
+    from kb.fusion.costs import _pair_points
+
+    rng = np.random.default_rng(seed)
+    p = 6
+    c = np.column_stack([rng.uniform(-2, 2, p), rng.uniform(-2, 2, p), rng.uniform(2, 3, p)])
+    d = np.column_stack([rng.normal(size=p), rng.normal(size=p), -rng.uniform(0.2, 1.0, p)])
+    e = np.column_stack([rng.uniform(-1, 1, p), rng.uniform(-1, 1, p), rng.uniform(0, 1.5, p)])
+    lo, hi = rng.uniform(0.0, 0.8, p), rng.uniform(0.5, 1.4, p)
+    full = ray_points(c, d, e, lo, hi)
+    assert np.allclose(_pair_points(c, d, e, lo, hi), full[np.arange(p), np.arange(p)], equal_nan=True)
