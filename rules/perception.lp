@@ -84,12 +84,16 @@ chain_agent(C,A) :- sub(C,c(A,_)).
 chain_first(c(A,R),A) :- chain(c(A,R)).
 chain_last(C,A) :- sub(C,c(A,nil)).
 
-% Every agent of chain C witnessed event E at step T (for every suffix of a chain, from the
-% last agent outwards).
+% Every agent of chain C witnessed event E at step T, built from the last agent outwards along
+% the chain's suffixes; all_witness_sub/3 does the same for suffixes that are not chains.
 sub_chain(R) :- sub(C,R).
-all_witness_sub(c(A,nil),E,T) :- sub_chain(c(A,nil)), witnesses(A,E,T).
-all_witness_sub(c(A,R),E,T) :- sub_chain(c(A,R)), R != nil, witnesses(A,E,T), all_witness_sub(R,E,T).
-all_witness(C,E,T) :- chain(C), all_witness_sub(C,E,T).
+other_sub(R) :- sub_chain(R), not chain(R).
+all_witness(c(A,nil),E,T) :- chain(c(A,nil)), witnesses(A,E,T).
+all_witness(c(A,R),E,T) :- chain(c(A,R)), R != nil, witnesses(A,E,T), all_witness(R,E,T).
+all_witness(c(A,R),E,T) :- chain(c(A,R)), R != nil, witnesses(A,E,T), all_witness_sub(R,E,T).
+all_witness_sub(c(A,nil),E,T) :- other_sub(c(A,nil)), witnesses(A,E,T).
+all_witness_sub(c(A,R),E,T) :- other_sub(c(A,R)), R != nil, witnesses(A,E,T), all_witness(R,E,T).
+all_witness_sub(c(A,R),E,T) :- other_sub(c(A,R)), R != nil, witnesses(A,E,T), all_witness_sub(R,E,T).
 
 % The implied exit of an agent entering another room is seen like any event: by default
 % from the room left; `saw`/`blind` facts name it as exit(A,R0).
