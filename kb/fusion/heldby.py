@@ -20,7 +20,20 @@ from kb.fusion.identity import appearance_gate
 
 log = logging.getLogger(__name__)
 
-__all__ = ["HeldByRules"]
+__all__ = ["HeldByRules", "free_rows_of_held"]
+
+
+def free_rows_of_held(ent: np.ndarray, s_pair: np.ndarray, n: int) -> np.ndarray:
+    """Indices of the free pairs (``s_pair == 0``) whose entity another pair holds this frame.
+
+    ``ent`` (P,) entity index of each matched pair, ``s_pair`` (P,) its state (0 free, k > 0
+    held by agent k), ``n`` the number of entities. Such a row (``held_rows_held``) is placed
+    along its ray like the held ones: averaging it with them as a free point on a surface put
+    a carried cup on a table behind it.
+    """
+    state_of = np.zeros(n, dtype=np.int64)
+    np.maximum.at(state_of, ent, s_pair)
+    return np.flatnonzero((s_pair == 0) & (state_of[ent] > 0))
 
 
 class HeldByRules:

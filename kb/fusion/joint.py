@@ -37,7 +37,7 @@ from kb.fusion.batch import CameraRig, ViewBatch, stack_views
 from kb.fusion.config import FusionConfig
 from kb.fusion.costs import CostInputs, agent_cost, object_cost
 from kb.fusion.duplicates import DuplicateRules
-from kb.fusion.heldby import HeldByRules
+from kb.fusion.heldby import HeldByRules, free_rows_of_held
 from kb.fusion.identity import appearance_gate, reidentify
 from kb.fusion.views import ViewProposals
 
@@ -240,9 +240,7 @@ class JointFusion(HeldByRules, DuplicateRules):
                 s_pair = self._at_rest(pairs[:, 0], s_pair, pos[: len(pairs)], world[pairs[:, 1]])
                 pos[: len(pairs)] = np.where(s_pair[:, None] > 0, pos[: len(pairs)], world[pairs[:, 1]])
             if self.cfg.held_rows_held:  # an object held by its other views' pairs is not on a surface here
-                state_of = np.zeros(len(ents), dtype=np.int64)
-                np.maximum.at(state_of, pairs[:, 0], s_pair)
-                mixed = np.flatnonzero((s_pair == 0) & (state_of[pairs[:, 0]] > 0))
+                mixed = free_rows_of_held(pairs[:, 0], s_pair, len(ents))
                 if len(mixed):
                     pos[mixed] = oc.held_points(pairs[mixed, 0], pairs[mixed, 1])
             self._states(pairs[:, 0], s_pair)

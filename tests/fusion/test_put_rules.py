@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from kb.fusion.config import FusionConfig
+from kb.fusion.heldby import free_rows_of_held
 from kb.fusion.joint import JointFusion
 
 from .scene import proposals
@@ -103,3 +104,11 @@ def test_pick_needs_pick_after_frames_in_a_row():
         assert fusion.objects.holder[0] == 0
     fusion._states(one, held)  # the third in a row
     assert fusion.objects.holder[0] == 1
+
+
+def test_free_rows_of_an_entity_held_in_another_view_are_picked():
+    ent = np.array([0, 0, 1, 2, 2, 3])
+    s_pair = np.array([2, 0, 0, 0, 0, 1])  # entity 0 held in one view, free in another; 3 held alone
+    assert free_rows_of_held(ent, s_pair, 4).tolist() == [1]
+    assert free_rows_of_held(ent, np.zeros(6, np.int64), 4).tolist() == []
+    assert free_rows_of_held(np.zeros(0, np.int64), np.zeros(0, np.int64), 4).tolist() == []
