@@ -20,7 +20,7 @@ from kb.fusion.identity import appearance_gate
 
 log = logging.getLogger(__name__)
 
-__all__ = ["HeldByRules", "free_rows_of_held"]
+__all__ = ["HeldByRules", "free_rows_of_held", "on_surfaces"]
 
 
 def free_rows_of_held(ent: np.ndarray, s_pair: np.ndarray, n: int) -> np.ndarray:
@@ -34,6 +34,15 @@ def free_rows_of_held(ent: np.ndarray, s_pair: np.ndarray, n: int) -> np.ndarray
     state_of = np.zeros(n, dtype=np.int64)
     np.maximum.at(state_of, ent, s_pair)
     return np.flatnonzero((s_pair == 0) & (state_of[ent] > 0))
+
+
+def on_surfaces(points: np.ndarray, surfaces: np.ndarray, z_tolerance: float) -> np.ndarray:
+    """(P,) bool: each point (``points`` (P, 3) metres) lies on some support surface
+    (``surfaces`` (S, 5) rows ``x0, y0, x1, y1, z``): inside its rectangle, within
+    ``z_tolerance`` of its height."""
+    return ((points[:, None, 0] >= surfaces[None, :, 0]) & (points[:, None, 0] <= surfaces[None, :, 2])
+            & (points[:, None, 1] >= surfaces[None, :, 1]) & (points[:, None, 1] <= surfaces[None, :, 3])
+            & (np.abs(points[:, None, 2] - surfaces[None, :, 4]) < z_tolerance)).any(axis=1)  # fmt: skip
 
 
 class HeldByRules:
@@ -108,10 +117,7 @@ class HeldByRules:
         if not (s_pair > 0).any():  # no held pair: every seen object's count restarts
             objs.rest[ent] = 0
             return s_pair
-        on_surface = ((free[:, None, 0] >= sf[None, :, 0]) & (free[:, None, 0] <= sf[None, :, 2])
-                      & (free[:, None, 1] >= sf[None, :, 1]) & (free[:, None, 1] <= sf[None, :, 3])
-                      & (np.abs(free[:, None, 2] - sf[None, :, 4]) < 1e-6)).any(axis=1)  # fmt: skip
-        rests = (s_pair > 0) & on_surface & (np.linalg.norm(held - free, axis=1) <= self.cfg.rest_metres)
+        rests = (s_pair > 0) & on_surfaces(free, sf, 1e-6) & (np.linalg.norm(held - free, axis=1) <= self.cfg.rest_metres)
         any_rest = np.zeros(len(objs), dtype=bool)
         any_rest[ent[rests]] = True
         seen = np.zeros(len(objs), dtype=bool)
@@ -178,9 +184,7 @@ class HeldByRules:
         """
         objs, agents, sf = self.objects, self.agents, self.cfg.surfaces
         pos = objs.pos
-        on = ((pos[:, None, 0] >= sf[None, :, 0]) & (pos[:, None, 0] <= sf[None, :, 2])
-              & (pos[:, None, 1] >= sf[None, :, 1]) & (pos[:, None, 1] <= sf[None, :, 3])
-              & (np.abs(pos[:, None, 2] - sf[None, :, 4]) < 0.05)).any(axis=1)  # fmt: skip
+        on = on_surfaces(pos, sf, 0.05)
         dist = np.linalg.norm(pos[:, None, :2] - agents.pos[None, :, :2], axis=2)
         dist[:, ~agents.alive] = np.inf
         near = dist.min(axis=1) <= self.cfg.reach
