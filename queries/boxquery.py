@@ -22,6 +22,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from kb.fusion.regions import region_distance
 from kb.model import Event, Term
 from queries.engine import KB
 from queries.exp2_parse import Parse
@@ -65,13 +66,6 @@ class BoxAnswer:
     obj: str | None
     agent: str | None
     why: str
-
-
-def _outside(pos: np.ndarray, region: tuple[float, float, float, float]) -> float:
-    """Horizontal distance (m) from ``pos`` to a place's ``(x0, y0, x1, y1)`` region, 0 inside."""
-    dx = max(region[0] - pos[0], pos[0] - region[2], 0.0)
-    dy = max(region[1] - pos[1], pos[1] - region[3], 0.0)
-    return float(np.hypot(dx, dy))
 
 
 def _seen_frames(parse: Parse, entity: int) -> np.ndarray | None:
@@ -204,11 +198,12 @@ class BoxQA:
         i = int(d.argmin())
         own = self._own_box(int(ent[i]), frame)
         if own is None and SEEN_FIRST:  # a look-alike on the same place with a detection of its own
+            outside = region_distance(pos, np.array([reg.region], dtype=np.float64))[:, 0]
             for j in np.argsort(d, kind="stable").tolist():
-                if not np.isfinite(d[j]) or _outside(pos[j], reg.region) > ON_PLACE:
+                if not np.isfinite(d[j]) or outside[j] > ON_PLACE:
                     break
                 seen = self._own_box(int(ent[j]), frame)
-                if seen is not None and _outside(pos[i], reg.region) <= ON_PLACE:
+                if seen is not None and outside[i] <= ON_PLACE:
                     i, own = j, seen
                     break
         return (*(own or self._draw(pos[i], frame, self.parse.names[ent[i]])), self.parse.names[ent[i]])

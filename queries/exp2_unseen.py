@@ -16,6 +16,7 @@ from dataclasses import replace
 import numpy as np
 
 from kb.fusion import Place
+from kb.fusion.regions import region_distance
 from kb.fusion.states import StateRun
 
 log = logging.getLogger(__name__)
@@ -65,14 +66,6 @@ BIRTH_FLICKER = 10
 ORIGIN_REACH = 0.5  # metres from the mean of its first HAND_FRAMES held positions
 
 
-def _region_distance(xy: np.ndarray, regions: list[Place]) -> np.ndarray:
-    """(P,) horizontal distance (m) from point ``xy`` (2,) to each place's region (0 inside)."""
-    box = np.array([[p.x0, p.y0, p.x1, p.y1] for p in regions], dtype=np.float64)
-    dx = np.maximum(np.maximum(box[:, 0] - xy[0], xy[0] - box[:, 2]), 0.0)
-    dy = np.maximum(np.maximum(box[:, 1] - xy[1], xy[1] - box[:, 3]), 0.0)
-    return np.hypot(dx, dy)
-
-
 def unseen_puts(runs: list[StateRun], res, regions: list[Place]) -> list[StateRun]:  # type: ignore[no-untyped-def]
     """``runs`` with the place of unseen put-downs taken from the last held positions
     (see ``UNSEEN_FRAMES``); other runs unchanged."""
@@ -107,7 +100,7 @@ def unseen_puts(runs: list[StateRun], res, regions: list[Place]) -> list[StateRu
 
 
 def _nearest_place(xy: np.ndarray, regions: list[Place], reach: float = PUT_REACH) -> str | None:
-    d = _region_distance(xy, regions)
+    d = region_distance(xy[None, :2], np.array([[p.x0, p.y0, p.x1, p.y1] for p in regions], dtype=np.float64))[0]
     best = int(d.argmin())
     return regions[best].name if d[best] <= reach else None
 

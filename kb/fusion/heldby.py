@@ -17,10 +17,11 @@ import numpy as np
 from kb.fusion.assignment import resolve_identities
 from kb.fusion.batch import ViewBatch
 from kb.fusion.identity import appearance_gate
+from kb.fusion.regions import on_surfaces, region_distance
 
 log = logging.getLogger(__name__)
 
-__all__ = ["HeldByRules", "free_rows_of_held", "on_surfaces"]
+__all__ = ["HeldByRules", "free_rows_of_held"]
 
 
 def free_rows_of_held(ent: np.ndarray, s_pair: np.ndarray, n: int) -> np.ndarray:
@@ -34,15 +35,6 @@ def free_rows_of_held(ent: np.ndarray, s_pair: np.ndarray, n: int) -> np.ndarray
     state_of = np.zeros(n, dtype=np.int64)
     np.maximum.at(state_of, ent, s_pair)
     return np.flatnonzero((s_pair == 0) & (state_of[ent] > 0))
-
-
-def on_surfaces(points: np.ndarray, surfaces: np.ndarray, z_tolerance: float) -> np.ndarray:
-    """(P,) bool: each point (``points`` (P, 3) metres) lies on some support surface
-    (``surfaces`` (S, 5) rows ``x0, y0, x1, y1, z``): inside its rectangle, within
-    ``z_tolerance`` of its height."""
-    return ((points[:, None, 0] >= surfaces[None, :, 0]) & (points[:, None, 0] <= surfaces[None, :, 2])
-            & (points[:, None, 1] >= surfaces[None, :, 1]) & (points[:, None, 1] <= surfaces[None, :, 3])
-            & (np.abs(points[:, None, 2] - surfaces[None, :, 4]) < z_tolerance)).any(axis=1)  # fmt: skip
 
 
 class HeldByRules:
@@ -151,10 +143,7 @@ class HeldByRules:
         if len(cand) == 0 or len(places) == 0:
             return
         sf = cfg.surfaces[places]
-        p = objs.seen_at[cand]
-        dx = np.maximum(np.maximum(sf[None, :, 0] - p[:, None, 0], p[:, None, 0] - sf[None, :, 2]), 0.0)
-        dy = np.maximum(np.maximum(sf[None, :, 1] - p[:, None, 1], p[:, None, 1] - sf[None, :, 3]), 0.0)
-        d = np.hypot(dx, dy)
+        d = region_distance(objs.seen_at[cand], sf)
         best = d.argmin(axis=1)
         ok = d[np.arange(len(cand)), best] <= cfg.stow_metres
         if not ok.any():
