@@ -104,10 +104,12 @@ class BoxQA:
         cam = self.world.cameras[view]
         uv, depth = cam.project(pos)
         ok = (depth > 0) & (uv[:, 0] >= 0) & (uv[:, 0] < cam.width) & (uv[:, 1] >= 0) & (uv[:, 1] < cam.height)
-        room = self.world.camera_rooms[view]
-        r = [k for k, rm in enumerate(self.world.rooms) if rm.name == room][0]
-        ok &= self.world.rooms[r].contains(pos[:, :2])
+        ok &= self._camera_room(view).contains(pos[:, :2])
         return uv, ok
+
+    def _camera_room(self, view: int):  # type: ignore[no-untyped-def]
+        """The room camera ``view`` looks into."""
+        return next(r for r in self.world.rooms if r.name == self.world.camera_rooms[view])
 
     def _by_detection(self, tables, kind: int, view: int, frame: int, box,  # type: ignore[no-untyped-def]
                       threshold: float = MATCH_IOU) -> int | None:
@@ -163,9 +165,8 @@ class BoxQA:
             return None
         pos[:, 2] = HIP_Z
         uv, _ = self._project(view, pos)
-        room = [r for r in self.world.rooms if r.name == self.world.camera_rooms[view]][0]
         b = np.asarray(box, dtype=np.float64)
-        d = np.where(room.contains(pos[:, :2]), np.linalg.norm(uv - (b[:2] + b[2:] / 2), axis=1), np.inf)
+        d = np.where(self._camera_room(view).contains(pos[:, :2]), np.linalg.norm(uv - (b[:2] + b[2:] / 2), axis=1), np.inf)
         i = int(d.argmin())
         return self.parse.agent_names[ag[i]] if np.isfinite(d[i]) else None
 
