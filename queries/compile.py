@@ -88,17 +88,16 @@ def chain_choices(query: Query, agents: Sequence[str],
     (a believer repeated in a row counts once: [a,a] is [a]); ``chain_terms``: the
     query's chain, if already split off."""
     chain_terms = query.chain if chain_terms is None else chain_terms
-    names: list[str] = []
-    for i, a in enumerate(chain_terms):
-        if a.kind == "var":
-            names.append(a.name if not a.name.startswith("_") else f"_{i}")
-    distinct = list(dict.fromkeys(names))
+    # a variable's binding key: its name; each anonymous one (_...) is a variable of its own
+    keys = [None if a.kind != "var" else a.name if not a.name.startswith("_") else f"_{i}"
+            for i, a in enumerate(chain_terms)]
+    distinct = list(dict.fromkeys(k for k in keys if k is not None))
     out = []
     for values in product(agents, repeat=len(distinct)):
         binding = dict(zip(distinct, values, strict=True))
         chain: list[str] = []
-        for i, a in enumerate(chain_terms):
-            name = a.name if a.kind == "const" else binding[a.name if not a.name.startswith("_") else f"_{i}"]
+        for a, key in zip(chain_terms, keys, strict=True):
+            name = a.name if key is None else binding[key]
             if not chain or chain[-1] != name:
                 chain.append(name)
         out.append(({k: v for k, v in binding.items() if not k.startswith("_")}, chain_term(chain)))
