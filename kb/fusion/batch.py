@@ -200,11 +200,7 @@ class CameraRig:
 
     def visible(self, points: np.ndarray) -> np.ndarray:
         """(V, N) bool: world points (N, 3) in front of each camera and inside its image."""
-        uvw = self._P3 @ points.T + self._P4  # (V, 3, N)
-        depth = uvw[:, 2]
-        u = _quiet_divide(uvw[:, 0], depth)
-        v = _quiet_divide(uvw[:, 1], depth)
-        return (depth > 0) & (u >= 0) & (v >= 0) & (u < self._width) & (v < self._height)
+        return self.project(points)[1]
 
     def project(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(V, 2, N) pixels of world points (N, 3) in every view, and :meth:`visible` (V, N).

@@ -31,13 +31,12 @@ class DuplicateRules:
         (look-alikes side by side); their mean would sit between the two, where next frame
         either view's detections fit it as well. The position nearest its previous one is kept.
         """
-        spread = np.zeros(len(mean))
-        np.maximum.at(spread, ids, np.linalg.norm(pos[:, :2] - mean[ids, :2], axis=1))
-        bad = spread > self.cfg.view_spread
-        if not bad.any():
+        # an entity's largest spread exceeds view_spread exactly when one of its rows does
+        wide = np.linalg.norm(pos[:, :2] - mean[ids, :2], axis=1) > self.cfg.view_spread
+        if not np.count_nonzero(wide):
             return mean
         d = np.linalg.norm(pos[:, :2] - self.objects.pos[ids, :2], axis=1)
-        for e in np.flatnonzero(bad).tolist():
+        for e in np.unique(ids[wide]).tolist():
             rows = np.flatnonzero(ids == e)
             mean[e] = pos[rows[np.argmin(d[rows])]]
         return mean
@@ -140,11 +139,15 @@ class DuplicateRules:
         box = (np.abs(x[:, None] - x[None, :]) < 2 * md) & (np.abs(y[:, None] - y[None, :]) < 2 * md)
         ci, cj = np.nonzero(box & free[:, None] & free[None, :])
         close = np.linalg.norm(pos[ci] - pos[cj], axis=1) < md
-        near = np.zeros((len(live), len(live)), dtype=bool)
-        near[ci[close], cj[close]] = True
-        if self.cfg.merge_held:  # two entities in one hand
-            near |= (h[:, None] > 0) & (h[:, None] == h[None, :])
-        return np.nonzero(np.triu(near, k=1))
+        keep = close & (ci < cj)
+        i, j = ci[keep], cj[keep]  # row-major, as np.nonzero of the upper triangle
+        if self.cfg.merge_held and np.count_nonzero(h):  # two entities in one hand (never free: disjoint)
+            hi, hj = np.nonzero((h[:, None] > 0) & (h[:, None] == h[None, :]))
+            upper = hi < hj
+            i, j = np.concatenate([i, hi[upper]]), np.concatenate([j, hj[upper]])
+            order = np.argsort(i * len(live) + j, kind="stable")
+            i, j = i[order], j[order]
+        return i, j
 
     def _seen_together(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         """(P,) bool: objects ``a[p]`` and ``b[p]`` each given a detection of one view this frame.

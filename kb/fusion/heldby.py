@@ -32,6 +32,8 @@ def free_rows_of_held(ent: np.ndarray, s_pair: np.ndarray, n: int) -> np.ndarray
     along its ray like the held ones: averaging it with them as a free point on a surface put
     a carried cup on a table behind it.
     """
+    if not np.count_nonzero(s_pair):  # no held pair
+        return np.zeros(0, dtype=np.intp)
     state_of = np.zeros(n, dtype=np.int64)
     np.maximum.at(state_of, ent, s_pair)
     return np.flatnonzero((s_pair == 0) & (state_of[ent] > 0))
@@ -48,6 +50,8 @@ class HeldByRules:
         position away (its next detection then goes to another entity). A hand-over is
         rare (E_ST prices free/held only), so the current holder is kept when it can be.
         """
+        if not np.count_nonzero(s_pair):  # no held pair
+            return s_pair
         prev = self.objects.holder[ent]
         swap = np.flatnonzero((s_pair > 0) & (prev > 0) & (prev != s_pair))
         if len(swap) == 0:
@@ -67,11 +71,13 @@ class HeldByRules:
         object, now free: matched before any birth. Returns the extended pairs and the
         proposals still unmatched.
         """
+        if len(cols) == 0:
+            return pairs, cols
         objs = self.objects
         cand = (objs.holder > 0) & objs.alive
         cand[pairs[:, 0]] = False
         idx = np.flatnonzero(cand)
-        if len(idx) == 0 or len(cols) == 0:
+        if len(idx) == 0:
             return pairs, cols
         w = world[cols]
         d_origin = np.linalg.norm(objs.origin[idx, None, :2] - w[None, :, :2], axis=2)
@@ -200,7 +206,7 @@ class HeldByRules:
         half = (self.cfg.occluder_width / 2 * agents.height)[:, None]
         cover = ((np.abs(p_uv[:, 0] - agents.uv[:, 0:1]) <= half)
                  & (p_uv[:, 1] <= agents.uv[:, 1:2]) & (p_uv[:, 1] >= (agents.uv[:, 1] - agents.height)[:, None]))  # fmt: skip
-        hidden = np.zeros_like(vis)
+        hidden = np.zeros(vis.shape, dtype=bool)
         np.logical_or.at(hidden, agents.view, cover)
         return (vis & ~hidden).any(axis=0), in_view
 

@@ -210,8 +210,9 @@ class JointFusion(HeldByRules, DuplicateRules):
         visible = self.rig.visible(ents.pos).T & ((ents.holder == 0) & ents.alive)[:, None]
         missed = np.where(visible, self.cfg.missed_cost, 0.0)
         pairs, unmatched = resolve_views(cost, batch.view, missed, new, frame=frame)
-        ok = np.isfinite(world[unmatched, 0]) & (batch.score[unmatched] >= self.cfg.birth_score)
-        unmatched = unmatched[ok]
+        if len(unmatched):
+            ok = np.isfinite(world[unmatched, 0]) & (batch.score[unmatched] >= self.cfg.birth_score)
+            unmatched = unmatched[ok]
         joined = np.zeros((0, 2), np.int64)
         if not kind and self.cfg.ray_join > 0 and len(unmatched) and len(pairs) and oc is not None:
             joined, unmatched = self._ray_join(pairs, unmatched, batch, oc)
@@ -224,8 +225,8 @@ class JointFusion(HeldByRules, DuplicateRules):
         born = self._births(ents, batch, world, unmatched, tolerance)
         ids = np.concatenate([pairs[:, 0], born])
         props = np.concatenate([pairs[:, 1], unmatched])
-        rows = np.column_stack([batch.view[props], np.full(len(ids), frame), np.full(len(ids), kind),
-                                batch.index[props], ids])  # fmt: skip
+        rows = np.empty((len(ids), 5), dtype=np.int64)  # view, frame, kind, proposal, entity
+        rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 3], rows[:, 4] = batch.view[props], frame, kind, batch.index[props], ids
         self._assigned.append(rows)
         pos = world[props]
         if state is not None and world_held is not None and len(pairs):
@@ -335,10 +336,12 @@ class JointFusion(HeldByRules, DuplicateRules):
         ``reid_after`` frames (taken unnoticed), the latter at ``reid_penalty`` more energy.
         A re-identified object is free.
         """
+        if len(cols) == 0:
+            return pairs, cols
         cand = ents.alive & (ents.hits >= self.cfg.confirm_hits)
         cand[pairs[:, 0]] = False
         idx = np.flatnonzero(cand)
-        if len(idx) == 0 or len(cols) == 0:
+        if len(idx) == 0:
             return pairs, cols
         penalty = np.zeros(len(idx))
         if not kind:  # free and recently seen: only lifted, within reach of where it rested
