@@ -5,9 +5,14 @@ planned) while each agent keeps its own clock, so agents act at the same time. A
 step that needs an object another agent releases later waits for it; a put takes
 the slot nearest the agent that stays free from the release on.
 
-Events use the project's vocabulary (DESIGN.md): ``take``, ``put``, ``move``,
-``swap``, ``set``, ``reach`` come from here; ``enter`` and ``exit`` are derived from
-the walked trajectories in :mod:`perception.sim.timeline`.
+Events use the project's vocabulary (DESIGN.md): ``take``, ``put``, ``set``, ``reach``
+come from here; ``enter`` and ``exit`` are derived from the walked trajectories in
+:mod:`perception.sim.timeline`. Every grasp is a ``take`` and every release a ``put``, at
+the frame the object changes hands, so witnesses are the people who can see the change:
+a ``move`` step is ``take`` then ``put``, a ``swap`` step ``take(a)``, then ``put(a)`` and
+``take(b)`` at the exchange, then ``put(b)``, and ``set`` is ``take``, ``set``, ``put``
+(until 2026-12-13 these three were one event at the end of the action, so a person who
+watched the pick-up and left kept believing the object was at its origin).
 """
 
 from __future__ import annotations
@@ -255,16 +260,17 @@ class _Planner:
         self._release(a, o, self.w.place_index(step.place), None, step, "put")
 
     def _do_move(self, a: int, step: Step) -> None:
+        # emitted as the physical changes a watcher sees: take at the grasp, put at the release
         o = self.w.object_index(step.object)
-        self._grasp(a, o, step, None)
-        self._release(a, o, self.w.place_index(step.place), None, step, "move")
+        self._grasp(a, o, step, "take")
+        self._release(a, o, self.w.place_index(step.place), None, step, "put")
 
     def _do_swap(self, a: int, step: Step) -> None:
         n1, n2 = step.objects
         o1, o2 = self.w.object_index(n1), self.w.object_index(n2)
         _, p1, s1 = self._object_at(step, n1)
         _, p2, s2 = self._object_at(step, n2)
-        self._grasp(a, o1, step, None)
+        self._grasp(a, o1, step, "take")
         # exchange at o2's slot: o1 is released where o2 is grasped, in the same frame
         self._wait_for(a, o2, 0)
         self._go_to_slot(a, step, p2, s2)
@@ -274,9 +280,11 @@ class _Planner:
         self.plan.hands.append(Hand(peak, o1, -1, p2, s2))
         self._rest(o1, p2, s2, peak)
         self.loc[o2] = ("held", a, s2)
-        end = self._release(a, o2, p1, s1, step, None)
+        actor = self.w.agents[a].name
+        self.plan.events.append(SimEvent(peak, "put", (actor, n1, self.w.places[p2].name)))
+        self.plan.events.append(SimEvent(peak, "take", (actor, n2)))
+        end = self._release(a, o2, p1, s1, step, "put")
         self.free_from[o1] = max(self.free_from[o1], end + 1)  # nobody takes o1 before the swap is done
-        self.plan.events.append(SimEvent(end, "swap", (self.w.agents[a].name, n1, n2)))
 
     def _do_empty(self, a: int, step: Step) -> None:
         self._set(a, step, "content", "empty")
@@ -286,10 +294,10 @@ class _Planner:
 
     def _set(self, a: int, step: Step, key: str, value: str) -> None:
         o, place, slot = self._object_at(step, step.object)
-        self._grasp(a, o, step, None)
+        self._grasp(a, o, step, "take")
         m = self.plan.motions[a]
         m.stand(45)  # pour out / handle the object
-        peak = self._release(a, o, place, slot, step, None)
+        peak = self._release(a, o, place, slot, step, "put")  # set sorts before put (timeline)
         self.plan.attr_changes.append((peak, o, key, value))
         self.plan.events.append(SimEvent(peak, "set", (self.w.agents[a].name, step.object, key, value)))
 

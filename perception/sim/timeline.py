@@ -87,7 +87,7 @@ def build_timeline(plan: Plan, frames: int = 0) -> Timeline:
                     place_of=place_of, obj_room=obj_room, events=tuple(events), attr_changes=changes)
 
 
-_EVENT_ORDER = {"exit": 0, "enter": 1, "reach": 2, "take": 3, "put": 4, "move": 4, "swap": 4, "set": 4}
+_EVENT_ORDER = {"exit": 0, "enter": 1, "reach": 2, "take": 3, "set": 4, "put": 5, "move": 5, "swap": 5}
 
 
 def _object_tracks(plan: Plan, body: np.ndarray, T: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
