@@ -8,8 +8,9 @@ circles around the room centre. Each view detects every cup and person whose foo
 falls inside its 640x480 image, misses 5 % at random, with box jitter of 3 % of the box
 height (detector noise grows with box size) and colour
 probabilities 0.85 for the true colour. The proposals of each frame are stacked over
-views (:func:`kb.fusion.batch.stack_views`) before timing; only
-:meth:`kb.fusion.joint.JointFusion.step_batch` is timed, after one warm-up frame and after
+views (:func:`kb.fusion.batch.stack_views`) before timing; only the fusion
+(:meth:`kb.fusion.joint.JointFusion.run`: the proposals' entity-independent terms, then
+``step_batch`` frame by frame) is timed, after one warm-up frame and after
 loading the solvers scipy imports lazily on first use (``scipy.optimize``,
 ``scipy.sparse.csgraph``: about 0.1 s, once per process, which the warm-up frame does not
 always trigger and which used to land inside the timed loop of the short runs).
@@ -159,8 +160,7 @@ def run_fusion_bench(
     importlib.import_module("scipy.sparse.csgraph")
     fusion = JointFusion(cams, FusionConfig(object_z=TABLE_Z), n_attr=1)
     start, cpu_start = time.perf_counter(), time.process_time()
-    for t, (objects, agents) in enumerate(batches):
-        fusion.step_batch(t, objects, agents)
+    fusion.run(batches)  # step_batch per frame, the proposals' own terms a chunk of frames at a time
     elapsed, cpu = time.perf_counter() - start, time.process_time() - cpu_start
     peak_kb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
     pos = fusion.objects.pos

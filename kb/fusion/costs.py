@@ -28,9 +28,10 @@ from dataclasses import dataclass
 import numpy as np
 import scipy as sp
 
-from kb.fusion.batch import ONE_PIXEL_DOWN, CameraRig, ViewBatch, norm
+from kb.fusion.batch import CameraRig, ViewBatch, norm
 from kb.fusion.config import EnergyWeights, FusionConfig
-from kb.fusion.energies import P_FLOOR, appearance_energy, attribute_energy, detection_energy
+from kb.fusion.energies import P_FLOOR, appearance_energy, attribute_energy
+from kb.fusion.proposal_terms import ProposalTerms, proposal_terms
 
 log = logging.getLogger(__name__)
 
@@ -48,7 +49,8 @@ class CostInputs:
     ``missing`` (N,) (frames since last seen) describe the entities; ``kappa_prev`` (H', 3)
     and ``kappa`` (H, 3) are agent positions before and after this frame's agent update
     (H >= H': agents born this frame have no past); ``agent_alive`` (H,) marks the agents
-    that may hold objects (deleted spurious agents may not).
+    that may hold objects (deleted spurious agents may not). ``terms`` are the proposals'
+    entity-independent terms (:mod:`kb.fusion.proposal_terms`), computed here when None.
     """
 
     rig: CameraRig
@@ -61,6 +63,13 @@ class CostInputs:
     kappa: np.ndarray
     missing: np.ndarray
     agent_alive: np.ndarray
+    terms: ProposalTerms | None = None
+
+    def proposal_terms(self, cfg: FusionConfig, kind: int) -> ProposalTerms:
+        """``terms``, or those of ``batch`` computed now (objects ``kind`` 0, agents 1)."""
+        if self.terms is not None:
+            return self.terms
+        return proposal_terms(self.rig, cfg, self.batch, kind, self.attr.shape[1] if kind == 0 else 0)
 
 
 def _appearance(feat: np.ndarray | None, feat_tilde: np.ndarray, n: int) -> np.ndarray | None:
@@ -91,23 +100,6 @@ def _total(w: EnergyWeights, terms: tuple, shape: tuple[int, ...]) -> np.ndarray
     return energy
 
 
-def _rays(x: CostInputs) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Camera centres (M, 3), rays through the ground points (M, 3), rays one pixel lower (M, 3)."""
-    b = x.batch
-    return (x.rig.centre[b.view], x.rig.rays(b.uv, b.view),
-            x.rig.rays(b.uv + ONE_PIXEL_DOWN, b.view))  # fmt: skip
-
-
-def _tolerance(x: CostInputs, c: np.ndarray, down: np.ndarray, world: np.ndarray,
-               z: float | np.ndarray, gate: float, gate_box: float) -> np.ndarray:  # fmt: skip
-    """(M,) the larger of ``gate`` and ``gate_box`` box heights back-projected on plane ``z``.
-
-    The back-projected pixel is :meth:`CameraRig.metres_per_pixel`, from the rays already built.
-    """
-    mpp = norm(x.rig.on_plane(c, down, z) - world, axis=1)
-    return np.maximum(gate, _finite(gate_box * x.batch.height * mpp))
-
-
 def agent_cost(x: CostInputs, cfg: FusionConfig):  # type: ignore[no-untyped-def]
     """Agents: E_{L_h} + E_A + E_S + E_D.
 
@@ -116,19 +108,17 @@ def agent_cost(x: CostInputs, cfg: FusionConfig):  # type: ignore[no-untyped-def
     heights of back-projection at that proposal, is forbidden.
     """
     b = x.batch
-    c, d, down = _rays(x)
-    world = x.rig.on_plane(c, d, 0.0)
+    p = x.proposal_terms(cfg, 1)
+    world, e_d, tolerance = p.world, p.detection, p.tolerance
     n, m = len(x.pos), len(b)
-    e_d = detection_energy(b.score)
     dist = sp.spatial.distance.cdist(x.pos, world)  # E_S before the slack, and E_{L_h}'s distance
     motion = dist > cfg.tau
     slack = cfg.max_speed * x.missing  # _beyond_reach: the disc an unseen agent could have walked
     spatial = np.maximum(_finite(dist) - slack[:, None], 0.0)
     terms = (motion, None, _appearance(x.feat, b.feature, n), spatial, None, e_d, None)
     cost = _total(cfg.weights, terms, (n, m))
-    tolerance = _tolerance(x, c, down, world, 0.0, cfg.agent_gate, cfg.gate_box)
     cost[spatial > tolerance[None, :]] = np.inf
-    return cost, world, cfg.new_entity_cost + cfg.weights.detection * e_d, tolerance
+    return cost, world, p.new, tolerance
 
 
 def ray_points(c: np.ndarray, d: np.ndarray, e: np.ndarray, z_lo: np.ndarray, z_hi: np.ndarray) -> np.ndarray:
@@ -269,15 +259,9 @@ class _Shared:
         return None if self.appearance is None else self.appearance[r, c]
 
 
-def _shared_terms(x: CostInputs) -> _Shared:
-    b = x.batch
-    has_attr = bool(x.attr.shape[1])
-    return _Shared(
-        appearance=_appearance(x.feat, b.feature, len(x.pos)),
-        attr=x.attr, attr_tilde=b.attr if has_attr else np.zeros((len(b), 0), np.int64),
-        log_prob=tuple(-np.log(np.maximum(p, P_FLOOR)) for p in b.attr_prob) if has_attr else (),
-        detection=detection_energy(b.score),
-    )  # fmt: skip
+def _shared_terms(x: CostInputs, p: ProposalTerms) -> _Shared:
+    return _Shared(appearance=_appearance(x.feat, x.batch.feature, len(x.pos)), attr=x.attr, attr_tilde=p.attr,
+                   log_prob=p.log_prob, detection=p.detection)  # fmt: skip
 
 
 def _option_cost(cfg: FusionConfig, dist: np.ndarray, trans: np.ndarray, forbid: np.ndarray,
@@ -346,13 +330,10 @@ def object_cost(x: CostInputs, cfg: FusionConfig) -> ObjectCost:
     if np.count_nonzero(held):
         kappa_prev = np.concatenate([x.kappa_prev, x.kappa[len(x.kappa_prev) :]])
         expected[held] += (x.kappa - kappa_prev)[x.holder[held] - 1]
-    c, d, down = _rays(x)
-    world_free = x.rig.surfaces_hit(c, d, cfg.surfaces, cfg.object_z)
-    world_held = x.rig.on_plane(c, d, cfg.hand_z)
+    p = x.proposal_terms(cfg, 0)
+    c, d, world_free, world_held, tolerance = p.centre, p.ray, p.world, p.world_held, p.tolerance
     holder_next, near = _holder_next(x, cfg, world_held)
-    z = np.where(np.isfinite(world_free[:, 2]), world_free[:, 2], cfg.object_z)
-    tolerance = _tolerance(x, c, down, world_free, z, cfg.gate, cfg.gate_box)
-    shared = _shared_terms(x)
+    shared = _shared_terms(x, p)
     dense = (shared.appearance, shared.attribute(), shared.classification()) if _dense(x, m) else None
     d_free = _finite(sp.spatial.distance.cdist(expected, world_free))
     forbid_free = d_free > (tolerance[None, :] + np.where(held, cfg.reach, 0.0)[:, None])
@@ -379,7 +360,7 @@ def object_cost(x: CostInputs, cfg: FusionConfig) -> ObjectCost:
         cost=cost,
         state=state,
         world_free=world_free, world_held=world_held,
-        new=cfg.new_entity_cost + cfg.weights.detection * shared.detection,
+        new=p.new,
         tolerance=tolerance, appearance=shared.appearance,
         centre=c, ray=d, expected=expected, held_band=band, was_held=held,
     )  # fmt: skip

@@ -39,6 +39,7 @@ from kb.fusion.costs import CostInputs, agent_cost, object_cost
 from kb.fusion.duplicates import DuplicateRules
 from kb.fusion.heldby import HeldByRules, free_rows_of_held
 from kb.fusion.identity import appearance_gate, reidentify
+from kb.fusion.proposal_terms import ProposalTerms, chunk_terms
 from kb.fusion.views import ViewProposals
 
 log = logging.getLogger(__name__)
@@ -167,12 +168,30 @@ class JointFusion(HeldByRules, DuplicateRules):
         """Fuse the proposals of all views at ``frame``."""
         self.step_batch(frame, stack_views(views, 0), stack_views(views, 1))
 
-    def step_batch(self, frame: int, objects: ViewBatch, agents: ViewBatch) -> None:
-        """Fuse one frame given the stacked object and agent proposals of all views."""
+    def run(self, batches: Sequence[tuple[ViewBatch, ViewBatch]], first: int = 0, chunk: int = 256) -> None:
+        """Fuse consecutive frames ``first``, ``first + 1``, ... given their (objects, agents) batches.
+
+        The same as :meth:`step_batch` frame by frame; the proposals' entity-independent terms
+        (:mod:`kb.fusion.proposal_terms`) are computed ``chunk`` frames at a time.
+        """
+        for lo in range(0, len(batches), chunk):
+            part = batches[lo : lo + chunk]
+            n_attr = self.objects.attr.shape[1]
+            t_obj = chunk_terms(self.rig, self.cfg, [o for o, _ in part], 0, n_attr)
+            t_agent = chunk_terms(self.rig, self.cfg, [a for _, a in part], 1, 0)
+            for k, (objects, agents) in enumerate(part):
+                self.step_batch(first + lo + k, objects, agents, (t_obj[k], t_agent[k]))
+
+    def step_batch(self, frame: int, objects: ViewBatch, agents: ViewBatch,
+                   terms: tuple[ProposalTerms, ProposalTerms] | None = None) -> None:  # fmt: skip
+        """Fuse one frame given the stacked object and agent proposals of all views.
+
+        ``terms``: the (objects, agents) proposals' entity-independent terms, if already computed.
+        """
         self._frame = frame
         kappa_prev = self.agents.pos.copy()
-        self._assign(frame, agents, 1, kappa_prev)
-        seen = self._assign(frame, objects, 0, kappa_prev)
+        self._assign(frame, agents, 1, kappa_prev, None if terms is None else terms[1])
+        seen = self._assign(frame, objects, 0, kappa_prev, None if terms is None else terms[0])
         self._carry(seen)
         if self.cfg.stow_after > 0 and len(self.cfg.hiding):
             self._stow(seen)
@@ -186,13 +205,12 @@ class JointFusion(HeldByRules, DuplicateRules):
         live_a = np.flatnonzero(self.agents.alive)
         self._agent_rows.append((frame, live_a, self.agents.pos[live_a]))
 
-    def _assign(
-        self, frame: int, batch: ViewBatch, kind: int, kappa_prev: np.ndarray
-    ) -> np.ndarray:
+    def _assign(self, frame: int, batch: ViewBatch, kind: int, kappa_prev: np.ndarray,
+                terms: ProposalTerms | None = None) -> np.ndarray:  # fmt: skip
         """Assign one kind's proposals of all views, start new entities; returns the seen mask."""
         ents = self.agents if kind else self.objects
         inputs = CostInputs(self.rig, batch, ents.pos, ents.feat, ents.attr, ents.holder,
-                            kappa_prev, self.agents.pos, ents.missing, self.agents.alive)  # fmt: skip
+                            kappa_prev, self.agents.pos, ents.missing, self.agents.alive, terms)  # fmt: skip
         if kind:
             cost, world, new, tolerance = agent_cost(inputs, self.cfg)
             state = world_held = oc = None
