@@ -13,6 +13,7 @@ import logging
 
 import numpy as np
 
+from kb.fusion.batch import norm
 from kb.fusion.identity import appearance_gate
 
 log = logging.getLogger(__name__)
@@ -32,7 +33,7 @@ class DuplicateRules:
         either view's detections fit it as well. The position nearest its previous one is kept.
         """
         # an entity's largest spread exceeds view_spread exactly when one of its rows does
-        wide = np.linalg.norm(pos[:, :2] - mean[ids, :2], axis=1) > self.cfg.view_spread
+        wide = norm(pos[:, :2] - mean[ids, :2], axis=1) > self.cfg.view_spread
         if not np.count_nonzero(wide):
             return mean
         d = np.linalg.norm(pos[:, :2] - self.objects.pos[ids, :2], axis=1)

@@ -199,6 +199,7 @@ class HeldByRules:
         """(N,) bool :meth:`_in_clear_view`, and (N,) bool: in some view at all (one projection)."""
         pos = self.objects.pos
         uv, vis = self.rig.project(pos)  # (V, 2, N), (V, N)
+        self._projected = (pos.copy(), vis)  # for the next frame's missed prices, if no object moves
         in_view = vis.any(axis=0)
         if not self.cfg.occlusion or len(agents) == 0 or len(pos) == 0:
             return in_view, in_view

@@ -56,7 +56,7 @@ def _limited_step(prev: np.ndarray, new: np.ndarray, limit: np.ndarray) -> np.nd
     """
     step = new[:, :2] - prev[:, :2]
     sq = np.einsum("ij,ij->i", step, step)
-    if not (sq > limit * limit).any():
+    if not np.count_nonzero(sq > limit * limit):
         return new
     length = np.sqrt(sq)
     scale = np.minimum(1.0, limit / np.maximum(length, 1e-12))
@@ -162,6 +162,7 @@ class JointFusion(HeldByRules, DuplicateRules):
         self._assigned: list[np.ndarray] = []
         self._close: dict[tuple[int, int], int] = {}  # object pairs close in consecutive frames
         self._views_now: tuple[np.ndarray, np.ndarray] = (np.zeros(0, np.int64), np.zeros(0, np.int64))
+        self._projected: tuple[np.ndarray, np.ndarray] | None = None  # objects' (pos, visible) last projected
         self._frame = 0
 
     def step(self, frame: int, views: Sequence[ViewProposals]) -> None:
@@ -225,7 +226,7 @@ class JointFusion(HeldByRules, DuplicateRules):
         cost[~ents.alive] = np.inf
         if far is not None:
             cost[far] = np.inf
-        visible = self.rig.visible(ents.pos).T & ((ents.holder == 0) & ents.alive)[:, None]
+        visible = self._visible(ents).T & ((ents.holder == 0) & ents.alive)[:, None]
         missed = np.where(visible, self.cfg.missed_cost, 0.0)
         pairs, unmatched = resolve_views(cost, batch.view, missed, new, frame=frame)
         if len(unmatched):
@@ -272,6 +273,14 @@ class JointFusion(HeldByRules, DuplicateRules):
             if self.cfg.attr_memory > 0 and ents.attr.shape[1] and len(ids):
                 self._vote_attributes(ids, tuple(p[props] for p in batch.attr_prob))
         return self._update(ents, ids, pos, batch.feature[props])
+
+    def _visible(self, ents: _Entities) -> np.ndarray:
+        """(V, N) :meth:`CameraRig.visible` of the entities; objects reuse the last projection if none moved."""
+        if ents is self.objects and self._projected is not None:
+            pos, vis = self._projected
+            if pos.shape == ents.pos.shape and np.array_equal(pos, ents.pos):
+                return vis
+        return self.rig.visible(ents.pos)
 
     def _vote_attributes(self, ids: np.ndarray, probs: tuple[np.ndarray, ...]) -> None:
         """Objects' attribute classes: argmax of their detections' class probabilities, summed over time.
@@ -337,6 +346,11 @@ class JointFusion(HeldByRules, DuplicateRules):
         np.maximum.at(held_votes, ent, s_pair)
         seen = np.zeros(len(holder), dtype=bool)
         seen[ent] = True
+        if not np.count_nonzero(s_pair):  # no pair votes held: the seen objects are free, their counts restart
+            if self.cfg.pick_after > 1:
+                self.objects.pick[seen] = 0
+            holder[seen] = 0
+            return
         if self.cfg.pick_after > 1:  # free -> held only after pick_after frames in a row voting held
             objs = self.objects
             objs.pick = np.where(seen & (holder == 0) & (held_votes > 0), objs.pick + 1, np.where(seen, 0, objs.pick))
@@ -429,8 +443,8 @@ class JointFusion(HeldByRules, DuplicateRules):
             mean = self._consistent(ids, pos, mean)
         elif ents is self.agents and self.cfg.agent_step > 0 and len(ids):
             mean = _limited_step(ents.pos, mean, self.cfg.agent_step * (1 + ents.missing))
-        ents.pos[seen] = mean[seen]
-        ents.seen_at[seen] = mean[seen]
+        np.copyto(ents.pos, mean, where=seen[:, None])
+        np.copyto(ents.seen_at, mean, where=seen[:, None])
         if ents.feat is not None and ents.feat.shape[1] and len(ids):
             pooled = np.zeros_like(ents.feat)
             np.add.at(pooled, ids, feat)
