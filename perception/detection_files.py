@@ -13,8 +13,10 @@ read the same way):
   x, y, score), "score"}``, optional ``"box"`` and ``"feature_row"``. AlphaPose's person
   score may exceed 1; it is clipped to [0, 1].
 - **MOTChallenge det.txt** (objects or people): ``frame (1-based), id, x, y, w, h, score``
-  and up to three more columns (ignored). No class column: rows of an objects file are
-  label ``object``; rows of a people file are people without keypoints.
+  and up to three more columns (ignored), parsed by :mod:`perception.motchallenge` (the
+  project's one MOTChallenge parser; a score must also lie in [0, 1] here, and reads as 1
+  when the column is absent). No class column: rows of an objects file are label
+  ``object``; rows of a people file are people without keypoints.
 
 Each element (JSON) or row (text) is checked before use; an error names the file, the line,
 the field, what was found and what was expected (:class:`kb.errors.PerceptionInputError`).
@@ -33,13 +35,15 @@ from typing import Any
 import numpy as np
 
 from kb.errors import PerceptionInputError
+from perception.motchallenge import read_mot_table, row_error
 from perception.records import Detection, Pose
 
 log = logging.getLogger(__name__)
 
 __all__ = ["ViewFiles", "read_alphapose_file", "read_coco_file", "read_mot_file", "read_view_files"]
 
-MOT_FIELDS = ("frame", "id", "x", "y", "w", "h", "score", "x3d", "y3d", "z3d")
+#: Errors of every format read here take one form: ``FILE:LINE: FIELD: found ...; expected ...``.
+_fail = row_error
 
 
 @dataclass(frozen=True, slots=True)
@@ -52,12 +56,6 @@ class ViewFiles:
     mot: Path | None = None
     alphapose: Path | None = None
     mot_people: Path | None = None
-
-
-def _fail(path: Path, line: int, field: str, found: Any, expected: str) -> PerceptionInputError:
-    text = repr(found)
-    text = text if len(text) <= 60 else text[:57] + "..."
-    return PerceptionInputError(f"{path}:{line}: {field}: found {text}; expected {expected}")
 
 
 def _read_text(path: Path) -> str:
@@ -228,30 +226,15 @@ def read_alphapose_file(path: Path, view: int) -> list[Pose]:
 
 
 def mot_rows(path: Path) -> Iterator[tuple[int, int, tuple[float, float, float, float], float]]:
-    """(line, 0-based frame, box, score) of each row of a MOTChallenge det file."""
-    for n, text in enumerate(_read_text(path).splitlines(), 1):
-        if not text.strip():
-            continue
-        parts = [p.strip() for p in text.split(",")]
-        if not 7 <= len(parts) <= 10:
-            raise _fail(path, n, "row", text, f"7 to 10 comma-separated columns {','.join(MOT_FIELDS[:7])},... "
-                                              f"(found {len(parts)})")
-        vals = []
-        for name, p in zip(MOT_FIELDS, parts, strict=False):
-            try:
-                v = float(p)
-            except ValueError:
-                raise _fail(path, n, name, p, "a number") from None
-            vals.append(_number(path, n, name, v))
-        if vals[0] < 1 or vals[0] != int(vals[0]):
-            raise _fail(path, n, "frame", parts[0], "an integer >= 1 (MOTChallenge frames start at 1)")
-        for name, v in (("w", vals[4]), ("h", vals[5])):
-            if v < 0:
-                raise _fail(path, n, name, parts[MOT_FIELDS.index(name)], "a width/height >= 0")
-        score = vals[6]
-        if not 0.0 <= score <= 1.0:
-            raise _fail(path, n, "score", parts[6], "a detection score in [0, 1]")
-        yield n, int(vals[0]) - 1, (vals[2], vals[3], vals[4], vals[5]), score
+    """(line, 0-based frame, box, score) of each row of a MOTChallenge det file.
+
+    Rows are parsed and checked by :func:`perception.motchallenge.read_mot_table`; a
+    detection's score must also lie in [0, 1] (a missing score column reads as 1).
+    """
+    table = read_mot_table(path, scores=(0.0, 1.0))
+    for n, f, box, score in zip(table.line.tolist(), table.frame.tolist(), table.box.tolist(),
+                                table.score.tolist(), strict=True):
+        yield n, f, (box[0], box[1], box[2], box[3]), score
 
 
 def read_mot_file(path: Path, view: int, people: bool) -> list[Detection] | list[Pose]:

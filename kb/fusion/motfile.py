@@ -2,7 +2,8 @@
 
 One line per box: ``frame, id, left, top, width, height, score, x, y, z`` with 1-based
 frames (MOTChallenge convention). In memory, frames are 0-based, like
-:class:`perception.records.Detection`; the conversion happens here and nowhere else.
+:class:`perception.records.Detection`. Reading (and its checks and messages) is the project's
+one MOTChallenge parser, :mod:`perception.motchallenge`; :func:`write_mot` writes 1-based.
 """
 
 from __future__ import annotations
@@ -14,8 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
-from kb.errors import PerceptionInputError
 from perception.fileio import atomic_write_text
+from perception.motchallenge import read_mot_table
 
 log = logging.getLogger(__name__)
 
@@ -49,52 +50,25 @@ class MotBoxes:
         return int(self.frame.max()) + 1 if len(self.frame) else 0
 
 
-def _parse(path: Path) -> np.ndarray:
-    rows: list[list[float]] = []
-    with path.open(encoding="utf-8") as handle:
-        for lineno, line in enumerate(handle, start=1):
-            text = line.strip()
-            if not text:
-                continue
-            fields = text.replace(" ", "").split(",")
-            try:
-                values = [float(v) for v in fields[:7]]
-            except ValueError as err:
-                msg = f"{path}:{lineno}: not a number in {text!r}; expected frame,id,x,y,w,h,score,..."
-                raise PerceptionInputError(msg) from err
-            if len(values) < 6:
-                msg = f"{path}:{lineno}: {len(values)} fields; expected at least frame,id,x,y,w,h"
-                raise PerceptionInputError(msg)
-            if values[0] < 1 or values[0] != int(values[0]):
-                msg = f"{path}:{lineno}: frame {fields[0]!r}; expected an integer >= 1 (1-based)"
-                raise PerceptionInputError(msg)
-            rows.append(values + [1.0] * (7 - len(values)))
-    return np.array(rows, dtype=np.float64).reshape(-1, 7)
-
-
 def read_mot(path: str | os.PathLike[str]) -> MotBoxes:
-    """Read a MOTChallenge ``det.txt`` / ``gt.txt`` / tracks file.
+    """Read a MOTChallenge ``det.txt`` / ``gt.txt`` / tracks file, rows sorted by frame (stable).
+
+    Parsing and checks are :func:`perception.motchallenge.read_mot_table`'s (6 to 10 columns,
+    a missing score reads as 1; any score is accepted: the tracker rescales them).
 
     Raises
     ------
     PerceptionInputError
-        If the file is missing or a line is malformed (message names FILE:LINE).
+        If the file cannot be read or a row is malformed (message names FILE:LINE: FIELD).
     """
-    path = Path(path)
-    if not path.is_file():
-        msg = (
-            f"{path}: no such file; expected a MOTChallenge text file (frame,id,x,y,w,h,score,...)"
-        )
-        raise PerceptionInputError(msg)
-    data = _parse(path)
-    order = np.argsort(data[:, 0], kind="stable")
-    data = data[order]
-    log.debug("read %d boxes from %s", len(data), path)
+    table = read_mot_table(Path(path))
+    order = np.argsort(table.frame, kind="stable")
+    log.debug("read %d boxes from %s", len(table), path)
     return MotBoxes(
-        frame=data[:, 0].astype(np.int64) - 1,
-        ident=data[:, 1].astype(np.int64),
-        box=data[:, 2:6].copy(),
-        score=data[:, 6].copy(),
+        frame=table.frame[order],
+        ident=table.ident[order],
+        box=table.box[order],
+        score=table.score[order],
     )
 
 

@@ -150,9 +150,9 @@ def test_mot_files_round_trip_with_one_based_frames(tmp_path):
 @pytest.mark.parametrize(
     ("text", "match"),
     [
-        ("1,-1,1,2,3\n", r"t.txt:1: 5 fields; expected at least frame,id,x,y,w,h"),
-        ("1,-1,1,2,3,4,0.9\n0,-1,1,2,3,4,0.9\n", r"t.txt:2: frame '0'; expected an integer >= 1"),
-        ("1,-1,a,2,3,4\n", r"t.txt:1: not a number"),
+        ("1,-1,1,2,3\n", r"t.txt:1: row: found '1,-1,1,2,3'; expected 6 to 10 comma-separated columns"),
+        ("1,-1,1,2,3,4,0.9\n0,-1,1,2,3,4,0.9\n", r"t.txt:2: frame: found '0'; expected an integer >= 1"),
+        ("1,-1,a,2,3,4\n", r"t.txt:1: x: found 'a'; expected a number"),
     ],
 )
 def test_malformed_lines_name_file_and_line(tmp_path, text, match):
@@ -181,8 +181,8 @@ def test_cli_track(script_runner, tmp_path):
 def test_cli_track_bad_input_exits_2(script_runner, tmp_path):
     result = script_runner.run(["beliefkb", "track", str(tmp_path / "nope.txt"), "--out", "x"])
     assert result.returncode == 2
-    assert "no such file" in result.stderr
-    assert "Traceback" not in result.stderr
+    assert result.stderr == (f"beliefkb: error: {tmp_path / 'nope.txt'}: cannot read: No such file or directory; "
+                             "expected a MOTChallenge text file (frame,id,x,y,w,h[,score,...])\n")
 
 
 @pytest.fixture

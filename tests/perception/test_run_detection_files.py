@@ -95,7 +95,7 @@ def test_malformed_mot_row_names_file_line_and_field(scene_dir: Path, tmp_path: 
 
 @pytest.mark.parametrize(("name", "line", "text", "expected"), [
     ("det.txt", 2, "0,-1,1,2,3,4,0.5,-1,-1,-1", ":2: frame: found '0'; expected an integer >= 1"),
-    ("det.txt", 4, "1,-1,1,2,3", ":4: row: found '1,-1,1,2,3'; expected 7 to 10"),
+    ("det.txt", 4, "1,-1,1,2,3", ":4: row: found '1,-1,1,2,3'; expected 6 to 10"),
     ("det.txt", 5, "1,-1,1,2,3,-4,0.5", ":5: h: found '-4'; expected a width/height >= 0"),
     ("det.txt", 6, "1,-1,1,2,3,4,1.5", ":6: score: found '1.5'; expected a detection score in [0, 1]"),
 ])

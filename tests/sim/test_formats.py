@@ -122,7 +122,7 @@ def test_bad_files_name_the_problem(tmp_path: Path) -> None:
     with pytest.raises(PerceptionInputError, match=r"x.json: \[0\]: expected keys"):
         read_coco_results(tmp_path / "x.json")
     (tmp_path / "gt.txt").write_text("1,1,2,3,4,5,1,1,1\n0,1,2,3,4,5,1,1,1\n")
-    with pytest.raises(PerceptionInputError, match=r"gt.txt:2: frame 0"):
+    with pytest.raises(PerceptionInputError, match=r"gt.txt:2: frame: found '0'; expected an integer >= 1"):
         read_mot(tmp_path / "gt.txt")
     (tmp_path / "p.json").write_text('[{"image_id": "000001.png", "keypoints": [1, 2], "score": 1}]')
     with pytest.raises(PerceptionInputError, match="expected 51"):

@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from kb.errors import PerceptionInputError
+from perception.motchallenge import read_mot_table
 from perception.sim.formats.fileio import atomic_write_text
 
 log = logging.getLogger(__name__)
@@ -60,32 +60,9 @@ def write_mot_det(path: str | Path, rows: MotRows) -> None:
 
 
 def read_mot(path: str | Path) -> MotRows:
-    """Read a ``gt.txt`` or ``det.txt`` (7 to 10 columns); errors name the line."""
-    p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except OSError as err:
-        msg = f"{p}: cannot read: {err.strerror}"
-        raise PerceptionInputError(msg) from err
-    vals = []
-    for n, line in enumerate(text.splitlines(), 1):
-        if not line.strip():
-            continue
-        parts = line.split(",")
-        try:
-            row = [float(x) for x in parts]
-        except ValueError as err:
-            msg = f"{p}:{n}: found {line!r}; expected comma-separated numbers frame,id,x,y,w,h,score,..."
-            raise PerceptionInputError(msg) from err
-        if not 7 <= len(row) <= 10:
-            msg = f"{p}:{n}: found {len(row)} columns; expected 7 to 10 (MOTChallenge)"
-            raise PerceptionInputError(msg)
-        if row[0] < 1:
-            msg = f"{p}:{n}: frame {row[0]:g}; MOTChallenge frames start at 1"
-            raise PerceptionInputError(msg)
-        vals.append(row + [-1.0] * (10 - len(row)))
-    a = np.asarray(vals, dtype=np.float64).reshape(-1, 10)
-    # gt.txt (9 columns: class, visibility) vs det.txt (x, y, z = -1)
-    return MotRows(frame=a[:, 0].astype(np.int64) - 1, ids=a[:, 1].astype(np.int64), box=a[:, 2:6].copy(),
-                   conf=a[:, 6].copy(), cls=a[:, 7].astype(np.int64), vis=a[:, 8].copy(),
-                   reason=a[:, 9].astype(np.int64))
+    """Read a ``gt.txt`` or ``det.txt``; parsing, checks and messages (FILE:LINE: FIELD) are
+    :func:`perception.motchallenge.read_mot_table`'s. Columns 8-10 read as class,
+    visibility and reason (-1 where absent)."""
+    t = read_mot_table(path)
+    return MotRows(frame=t.frame, ids=t.ident, box=t.box, conf=t.score, cls=t.extra[:, 0].astype(np.int64),
+                   vis=t.extra[:, 1].copy(), reason=t.extra[:, 2].astype(np.int64))
