@@ -299,8 +299,9 @@ def _holder_next(x: CostInputs, cfg: FusionConfig, world_held: np.ndarray):  # t
     if not len(x.kappa):
         return np.zeros(m, np.int64), np.zeros(m, dtype=bool)
     reach = norm(world_held[:, None, :2] - x.kappa[None, :, :2], axis=2)
-    reach[:, ~x.agent_alive] = np.inf
-    return reach.argmin(axis=1) + 1, reach.min(axis=1) <= cfg.reach
+    if np.count_nonzero(x.agent_alive) < len(x.agent_alive):
+        reach[:, ~x.agent_alive] = np.inf
+    return reach.argmin(axis=1) + 1, np.minimum.reduce(reach, axis=1) <= cfg.reach
 
 
 def _transition(cfg: FusionConfig, holder: np.ndarray, any_agent: bool) -> tuple[np.ndarray, np.ndarray]:

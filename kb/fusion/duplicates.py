@@ -139,8 +139,9 @@ class DuplicateRules:
         x, y, free = pos[:, 0], pos[:, 1], h == 0
         box = (np.abs(x[:, None] - x[None, :]) < 2 * md) & (np.abs(y[:, None] - y[None, :]) < 2 * md)
         ci, cj = np.nonzero(box & free[:, None] & free[None, :])
-        close = np.linalg.norm(pos[ci] - pos[cj], axis=1) < md
-        keep = close & (ci < cj)
+        upper = ci < cj
+        ci, cj = ci[upper], cj[upper]
+        keep = norm(pos[ci] - pos[cj], axis=1) < md
         i, j = ci[keep], cj[keep]  # row-major, as np.nonzero of the upper triangle
         if self.cfg.merge_held and np.count_nonzero(h):  # two entities in one hand (never free: disjoint)
             hi, hj = np.nonzero((h[:, None] > 0) & (h[:, None] == h[None, :]))

@@ -306,7 +306,12 @@ def attribute_energy(a: np.ndarray, a_tilde: np.ndarray) -> np.ndarray:
     differs = np.zeros((len(a), len(a_tilde)), dtype=bool)
     for k in range(a.shape[1]):  # one (N, M) comparison per key: keys are few, pairs many
         ak, bk = a[:, k], a_tilde[:, k]
-        differs |= (ak[:, None] != bk[None, :]) & (ak >= 0)[:, None] & (bk >= 0)[None, :]
+        d = ak[:, None] != bk[None, :]
+        if np.count_nonzero(ak < 0):  # unknown: no evidence of a difference
+            d[ak < 0] = False
+        if np.count_nonzero(bk < 0):
+            d[:, bk < 0] = False
+        differs |= d
     return differs.astype(np.float64)
 
 

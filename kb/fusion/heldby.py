@@ -112,7 +112,7 @@ class HeldByRules:
         objs, sf = self.objects, self.cfg.surfaces
         if len(sf) == 0 or len(ent) == 0:
             return s_pair
-        if not (s_pair > 0).any():  # no held pair: every seen object's count restarts
+        if not np.count_nonzero(s_pair > 0):  # no held pair: every seen object's count restarts
             objs.rest[ent] = 0
             return s_pair
         rests = (s_pair > 0) & on_surfaces(free, sf, 1e-6) & (np.linalg.norm(held - free, axis=1) <= self.cfg.rest_metres)

@@ -251,14 +251,16 @@ class JointFusion(HeldByRules, DuplicateRules):
         if state is not None and world_held is not None and len(pairs):
             s_pair = state[pairs[:, 0], pairs[:, 1]]
             s_pair[n_matched:] = 0  # reclaimed: put down, free
-            if self.cfg.sticky_holder:
+            held_any = np.count_nonzero(s_pair)  # no held pair: the rows stay at their surface points
+            if self.cfg.sticky_holder and held_any:
                 s_pair = self._sticky(pairs[:, 0], s_pair, world_held[pairs[:, 1]])
-            hp = np.flatnonzero(s_pair > 0)
+            hp = np.flatnonzero(s_pair > 0) if held_any else np.zeros(0, np.intp)
             if len(hp):
                 pos[hp] = oc.held_points(pairs[hp, 0], pairs[hp, 1])
             if self.cfg.rest_after > 0:
                 s_pair = self._at_rest(pairs[:, 0], s_pair, pos[: len(pairs)], world[pairs[:, 1]])
-                pos[: len(pairs)] = np.where(s_pair[:, None] > 0, pos[: len(pairs)], world[pairs[:, 1]])
+                if len(hp):
+                    pos[: len(pairs)] = np.where(s_pair[:, None] > 0, pos[: len(pairs)], world[pairs[:, 1]])
             if self.cfg.held_rows_held:  # an object held by its other views' pairs is not on a surface here
                 mixed = free_rows_of_held(pairs[:, 0], s_pair, len(ents))
                 if len(mixed):
@@ -299,7 +301,7 @@ class JointFusion(HeldByRules, DuplicateRules):
             objs.votes = votes = grown
         seen = np.zeros(len(votes), dtype=bool)
         seen[ids] = True
-        votes[seen] *= self.cfg.attr_memory
+        np.multiply(votes, self.cfg.attr_memory, out=votes, where=seen[:, None, None])
         for k, p in enumerate(probs):
             np.add.at(votes[:, k, : p.shape[1]], ids, p)
         objs.attr[seen] = votes[seen].argmax(axis=2)
