@@ -93,6 +93,16 @@ def test_malformed_mot_row_names_file_line_and_field(scene_dir: Path, tmp_path: 
     assert "Traceback" not in result.stderr
 
 
+def test_malformed_mot_people_row_exits_2_in_one_line(scene_dir: Path, tmp_path: Path, script_runner):
+    bad = _malformed(tmp_path, scene_dir, "det_person.txt", 3, "1,-1,10.0,20.0,30.0,60.0,1.5,-1,-1,-1")
+    people = ["--mot-people", str(bad), *_per_view("--mot-people", scene_dir, "det_person.txt")[2:]]
+    args = [*_per_view("--mot", scene_dir, "det.txt"), *people]
+    result = script_runner.run(["beliefkb", "run", *args, *_common(scene_dir, tmp_path / "out")])
+    assert result.returncode == 2
+    assert result.stderr == f"beliefkb: error: {bad}:3: score: found '1.5'; expected a detection score in [0, 1]\n"
+    assert result.stdout == ""
+
+
 @pytest.mark.parametrize(("name", "line", "text", "expected"), [
     ("det.txt", 2, "0,-1,1,2,3,4,0.5,-1,-1,-1", ":2: frame: found '0'; expected an integer >= 1"),
     ("det.txt", 4, "1,-1,1,2,3", ":4: row: found '1,-1,1,2,3'; expected 6 to 10"),
