@@ -28,7 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy as sp
 
-from kb.fusion.batch import CameraRig, ViewBatch, norm
+from kb.fusion.batch import CameraRig, ViewBatch, _quiet_divide, norm
 from kb.fusion.config import EnergyWeights, FusionConfig
 from kb.fusion.energies import P_FLOOR, appearance_energy, attribute_energy
 from kb.fusion.proposal_terms import ProposalTerms, proposal_terms
@@ -133,9 +133,8 @@ def ray_points(c: np.ndarray, d: np.ndarray, e: np.ndarray, z_lo: np.ndarray, z_
     """
     dd = np.einsum("ij,ij->i", d, d)
     s = (e @ d.T - np.einsum("ij,ij->i", c, d)[None, :]) / np.maximum(dd, 1e-12)[None, :]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        s_a = (z_lo[:, None] - c[None, :, 2]) / d[None, :, 2]
-        s_b = (z_hi[:, None] - c[None, :, 2]) / d[None, :, 2]
+    s_a = _quiet_divide(z_lo[:, None] - c[None, :, 2], d[None, :, 2])
+    s_b = _quiet_divide(z_hi[:, None] - c[None, :, 2], d[None, :, 2])
     lo = np.maximum(np.fmin(s_a, s_b), 0.0)
     hi = np.fmax(s_a, s_b)
     s = np.where((hi > lo) & (z_lo <= z_hi)[:, None], np.clip(s, lo, hi), np.nan)

@@ -180,10 +180,13 @@ class HeldByRules:
         objs, agents, sf = self.objects, self.agents, self.cfg.surfaces
         pos = objs.pos
         on = on_surfaces(pos, sf, 0.05)
+        cand = seen & ~on & (objs.holder == 0) & objs.alive
+        if not np.count_nonzero(cand):  # every seen free object is on a surface
+            return cand
         dist = np.linalg.norm(pos[:, None, :2] - agents.pos[None, :, :2], axis=2)
         dist[:, ~agents.alive] = np.inf
         near = dist.min(axis=1) <= self.cfg.reach
-        out = seen & ~on & near & (objs.holder == 0) & objs.alive
+        out = cand & near
         objs.taker[out] = dist[out].argmin(axis=1) + 1
         return out
 

@@ -65,6 +65,21 @@ def _limited_step(prev: np.ndarray, new: np.ndarray, limit: np.ndarray) -> np.nd
     return out
 
 
+def _pooled_sums(like: np.ndarray, ids: np.ndarray, feat: np.ndarray) -> np.ndarray:
+    """(N, D) sums of the feature rows ``feat`` (P, D) given to entities ``ids`` (P,), ``like`` (N, D).
+
+    ``np.add.at`` on zeros, as one flat ``np.bincount`` (the same additions from 0.0 in the same
+    order, about half the time for 32-dim features) when both are float64.
+    """
+    if like.dtype != np.float64 or feat.dtype != np.float64:
+        pooled = np.zeros_like(like)
+        np.add.at(pooled, ids, feat)
+        return pooled
+    n, width = like.shape
+    flat = (ids[:, None] * width + np.arange(width)).reshape(-1)
+    return np.bincount(flat, weights=feat.reshape(-1), minlength=n * width).reshape(n, width)
+
+
 class _Entities:
     """Struct of arrays over the joint entities of one kind (objects or agents)."""
 
@@ -448,9 +463,7 @@ class JointFusion(HeldByRules, DuplicateRules):
         np.copyto(ents.pos, mean, where=seen[:, None])
         np.copyto(ents.seen_at, mean, where=seen[:, None])
         if ents.feat is not None and ents.feat.shape[1] and len(ids):
-            pooled = np.zeros_like(ents.feat)
-            np.add.at(pooled, ids, feat)
-            ents.feat[seen] = pooled[seen] / count[seen, None]
+            ents.feat[seen] = _pooled_sums(ents.feat, ids, feat)[seen] / count[seen, None]
         ents.missing = np.where(seen, 0, ents.missing + 1)
         ents.hits += seen
         ents.prune(self.cfg.confirm_hits)
