@@ -15,10 +15,9 @@ Answering (:func:`answer_queries`) follows the paper's two steps:
    (highest score if several views have one); if none, ``i``'s joint position at
    ``t_q`` projected into the view where ``i`` was detected most recently (box size of
    that detection), snapped to that view's nearest detection within half a box height;
-   a held ``i`` is answered by a box on its holder's carrying wrist (the person detection the
-   fusion assigned to the holder, in the view whose wrist keypoint is most confident, the
-   keypoint fitted by a line over +-``WRIST_WINDOW`` frames), else snapped to the detection
-   nearest its hand-height position in any view, within ``HELD_SNAP`` box heights.
+   a held ``i`` is answered by a box on its holder's carrying wrist in a view where the
+   holder's own torso does not hide it (:mod:`queries.exp1_held`), else snapped to the
+   detection nearest its hand-height position in any view.
 
 Scoring (:func:`score`): correct when the answered view is one where the object is
 visible at ``t_q`` (``obj_reason == VISIBLE``) and the IoU with its ground-truth box in
@@ -46,6 +45,7 @@ import numpy as np
 from kb.fusion.batch import CameraRig, ViewBatch
 from kb.fusion.config import FusionConfig
 from kb.fusion.joint import FusionResult, JointFusion
+from queries.exp1_held import held_snap, wrist_box
 
 log = logging.getLogger(__name__)
 
@@ -56,17 +56,6 @@ BINS = ("0", "1", "2", "3")  # "3" = 3 or more
 MIN_VISIBILITY = 0.3
 IOU_MIN = 0.5
 VISIBLE = 0  # perception.sim.groundtruth.VISIBLE
-HELD_SNAP = 6.0  # box heights: snapping radius of a held object's answer
-#: COCO-17 index of the carrying wrist (right): on the training scenes the true box of a held,
-#: visible cup is centred on it in every frame (scene 1003, all four views).
-CARRY_WRIST = 10
-#: Cup box height / person box height while carried (median 0.077-0.091 over the four views of
-#: training scene 1003's true boxes); the box's aspect comes from the entity's own detections.
-CUP_TO_PERSON = 0.08
-#: Frames either side of t_q over which the holder's wrist keypoint is fitted by a line
-#: (single-frame keypoint noise alone gives IoU > 0.5 in 54 % of held frames, +-2 frames in 93 %,
-#: training scene 1003 with the true holder).
-WRIST_WINDOW = 2
 
 
 @dataclass(frozen=True, slots=True)
@@ -257,10 +246,10 @@ def _answer_one(ix: _Index, entity: int, t_q: int) -> tuple[int, np.ndarray]:
     if recent is None or len(at) == 0:
         return -1, np.zeros(4)
     if ix.snap and ix.held(t_q, int(at[0])):
-        found = _wrist_box(ix, ix.holder(t_q, int(at[0])) - 1, t_q, recent[1])
+        found = wrist_box(ix, ix.holder(t_q, int(at[0])) - 1, t_q, recent[1])
         if found is not None:
             return found
-        found = _held_snap(ix, pos[at[0]], t_q, recent[1][3])
+        found = held_snap(ix, pos[at[0]], t_q, recent[1][3])
         if found is not None:
             return found
     view, box = recent
@@ -276,54 +265,6 @@ def _answer_one(ix: _Index, entity: int, t_q: int) -> tuple[int, np.ndarray]:
             if d.min() <= 0.5 * h:
                 return view, cand[int(d.argmin())]
     return view, guess
-
-
-def _wrist_box(ix: _Index, agent: int, t_q: int, recent: np.ndarray) -> tuple[int, np.ndarray] | None:
-    """A held, undetected entity: a box on its holder's carrying wrist, in the view seeing it best.
-
-    Among the views where the fusion assigned a person detection to ``agent`` at ``t_q``, the
-    one whose ``CARRY_WRIST`` keypoint is most confident; the wrist is a line fitted over the
-    agent's detections in that view within ``WRIST_WINDOW`` frames (keypoint noise is per
-    frame). Box height ``CUP_TO_PERSON`` x the person box's, aspect of ``recent`` (the entity's
-    latest detection). None when the agent is not detected at ``t_q``.
-    """
-    here = np.flatnonzero((ix.a_frame == t_q) & (ix.a_ent == agent))
-    if len(here) == 0:
-        return None
-    conf = [float(ix.poses[ix.a_view[j]].keypoints[ix.a_row[j], CARRY_WRIST, 2]) for j in here]
-    j = here[int(np.argmax(conf))]
-    view = int(ix.a_view[j])
-    near = np.flatnonzero((ix.a_view == view) & (ix.a_ent == agent) & (np.abs(ix.a_frame - t_q) <= WRIST_WINDOW))
-    table = ix.poses[view]
-    kp = np.asarray(table.keypoints[ix.a_row[near], CARRY_WRIST, :2], np.float64)
-    dt = (ix.a_frame[near] - t_q).astype(np.float64)
-    if len(near) >= 3 and np.ptp(dt) > 0:
-        coef, *_ = np.linalg.lstsq(np.column_stack([np.ones_like(dt), dt]), kp, rcond=None)
-        wrist = coef[0]
-    else:
-        wrist = np.asarray(table.keypoints[ix.a_row[j], CARRY_WRIST, :2], np.float64)
-    h = CUP_TO_PERSON * float(np.median(np.asarray(table.box[ix.a_row[near], 3], np.float64)))
-    w = h * float(recent[2] / recent[3]) if recent[3] > 0 else 0.7 * h
-    return view, np.array([wrist[0] - w / 2, wrist[1] - h / 2, w, h])
-
-
-def _held_snap(ix: _Index, point: np.ndarray, t_q: int, h: float) -> tuple[int, np.ndarray] | None:
-    """A held, undetected entity: the detection nearest its hand-height position in any view.
-
-    The hand is not observed (the holder's floor position stands for it), so the radius is
-    ``HELD_SNAP`` box heights; None when no view has a detection that near.
-    """
-    best: tuple[float, int, np.ndarray] | None = None
-    for view in range(len(ix.tables)):
-        uv = ix.project(point[None, :], view)[0]
-        cand = ix.raw_boxes(view, t_q)
-        if not np.isfinite(uv[0]) or len(cand) == 0:
-            continue
-        d = np.linalg.norm(_centre(cand) - (uv - np.array([0.0, h / 2])), axis=1)
-        j = int(d.argmin())
-        if d[j] <= HELD_SNAP * cand[j, 3] and (best is None or d[j] < best[0]):
-            best = (float(d[j]), view, cand[j])
-    return None if best is None else (best[1], best[2])
 
 
 def answer_queries(scene, res: FusionResult, q: Queries) -> tuple[np.ndarray, np.ndarray]:  # type: ignore[no-untyped-def]

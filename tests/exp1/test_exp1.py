@@ -9,7 +9,7 @@ import pytest
 from click.testing import CliRunner
 
 from kb.fusion.config import FusionConfig
-from queries import exp1
+from queries import exp1, exp1_held
 
 
 @pytest.fixture(scope="module")
@@ -130,10 +130,10 @@ def test_wrist_box_is_centred_on_the_holders_wrist(scene) -> None:  # type: igno
         pytest.skip("no person detected in this scene")
     j = len(ix.a_frame) // 2
     agent, t = int(ix.a_ent[j]), int(ix.a_frame[j])
-    view, box = exp1._wrist_box(ix, agent, t, np.array([0.0, 0.0, 7.0, 10.0]))
+    view, box = exp1_held.wrist_box(ix, agent, t, np.array([0.0, 0.0, 7.0, 10.0]))
     assert box[2] / box[3] == pytest.approx(0.7)  # the aspect of the entity's own detection
     here = np.flatnonzero((ix.a_frame == t) & (ix.a_ent == agent) & (ix.a_view == view))
-    wrist = scene.poses[view].keypoints[ix.a_row[here[0]], exp1.CARRY_WRIST, :2]
+    wrist = scene.poses[view].keypoints[ix.a_row[here[0]], exp1_held.CARRY_WRIST, :2]
     centre = box[:2] + box[2:] / 2
     assert np.linalg.norm(centre - wrist) < 0.1 * scene.poses[view].box[ix.a_row[here[0]], 3]
-    assert exp1._wrist_box(ix, 999, t, np.array([0.0, 0.0, 7.0, 10.0])) is None  # no such agent
+    assert exp1_held.wrist_box(ix, 999, t, np.array([0.0, 0.0, 7.0, 10.0])) is None  # no such agent

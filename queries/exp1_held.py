@@ -1,0 +1,158 @@
+"""Experiment 1's box for a held object that no view detects at ``t_q`` (step 2 of the answer).
+
+The joint parse graph carries a held object with its holder (``s = j``), so when no detection
+is assigned to it at ``t_q`` its box is predicted from what the fused state gives about the
+holder there: the person detections the fusion assigned to agent ``j`` in each view, with their
+COCO-17 keypoints. The object is in the carrying hand (:data:`CARRY_WRIST`).
+
+- **View** (:func:`wrist_box`): among the views where the holder has a person detection at
+  ``t_q``, the first by (not :func:`behind_torso`, wrist keypoint seen, wrist inside the
+  image, wrist confidence). A keypoint's confidence says whether *another* body or the
+  furniture hides it, not the holder's own torso, which hides a carried cup from a camera
+  behind the person; so the torso test uses the pose's geometry: the person's back faces the
+  view (left shoulder and hip drawn left of the right ones) and the wrist lies within
+  :data:`TORSO_HALF` of the neck-pelvis line.
+- **Centre** (:func:`wrist_point`): the carrying wrist fitted by a line over the holder's
+  detections in that view within ``+-WRIST_WINDOW`` frames (seen keypoints only: an occluded
+  keypoint's position is three times noisier); when that line fits more than
+  :data:`JUMP_FACTOR` times worse than one over the :data:`WRIST_SIDE` frames on one side of
+  ``t_q`` (the wrist's track jumps there), the one-sided line.
+- **Size**: :data:`CUP_TO_PERSON` x the holder's median person box height, aspect of the
+  entity's own latest detection.
+
+When the holder is not detected at ``t_q``, :func:`held_snap` answers the detection nearest
+the object's fused (hand-height) position in any view within :data:`HELD_SNAP` box heights.
+Measured on the development sets (docs/experiment1.md, change 25).
+"""
+
+from __future__ import annotations
+
+import logging
+
+import numpy as np
+
+log = logging.getLogger(__name__)
+
+__all__ = ["CARRY_WRIST", "CUP_TO_PERSON", "behind_torso", "held_snap", "wrist_box", "wrist_point"]
+
+#: COCO-17 index of the carrying wrist (right): the true box of a held, visible cup is centred on
+#: it (training scene 1003, all four views).
+CARRY_WRIST = 10
+L_SHOULDER, R_SHOULDER, L_HIP, R_HIP = 5, 6, 11, 12
+#: Cup box height / person box height while carried (median 0.077-0.091 over the four views of
+#: training scene 1003's true boxes); the box's aspect comes from the entity's own detections.
+CUP_TO_PERSON = 0.08
+#: Frames either side of t_q over which the wrist is fitted by a line.
+WRIST_WINDOW = 2
+#: Frames of a one-sided fit (ending or starting at t_q), used when the track jumps.
+WRIST_SIDE = 4
+#: How much worse (RMS residual) the centred fit must be than a one-sided one to be dropped.
+JUMP_FACTOR = 3.0
+#: A keypoint confidence above this is a keypoint the detector saw (not occluded).
+SEEN = 0.5
+#: Back to the view: left shoulder / hip at least this fraction of the person box width left of
+#: the right ones (in the image).
+FACING_AWAY = 0.3
+#: Wrist within this many person box heights of the neck-pelvis line: inside the torso's outline.
+TORSO_HALF = 0.12
+HELD_SNAP = 6.0  # box heights: snapping radius of a held object's answer without its holder
+
+
+def behind_torso(kp: np.ndarray, box: np.ndarray) -> bool:
+    """Whether the carrying wrist is hidden behind the holder's own torso in this view.
+
+    ``kp`` (17, 3) keypoints (x, y px, confidence), ``box`` (4,) person box (x, y, w, h px).
+    """
+    width, height = max(float(box[2]), 1e-9), max(float(box[3]), 1e-9)
+    facing = ((kp[L_SHOULDER, 0] - kp[R_SHOULDER, 0]) + (kp[L_HIP, 0] - kp[R_HIP, 0])) / 2 / width
+    if facing >= -FACING_AWAY:
+        return False
+    neck = (kp[L_SHOULDER, :2] + kp[R_SHOULDER, :2]) / 2
+    axis = (kp[L_HIP, :2] + kp[R_HIP, :2]) / 2 - neck
+    wrist = kp[CARRY_WRIST, :2]
+    along = float(np.clip(np.dot(wrist - neck, axis) / max(float(np.dot(axis, axis)), 1e-9), 0.0, 1.0))
+    return float(np.linalg.norm(wrist - (neck + along * axis))) / height < TORSO_HALF
+
+
+def _view_rank(ix, j: int) -> tuple[bool, bool, bool, float]:  # type: ignore[no-untyped-def]
+    """Sort key of the holder's person detection ``j`` (index into ``ix.a_*``): larger is better."""
+    view, row = int(ix.a_view[j]), int(ix.a_row[j])
+    kp = np.asarray(ix.poses[view].keypoints[row], np.float64)
+    box = np.asarray(ix.poses[view].box[row], np.float64)
+    width, height = ix.rig.size[view]
+    x, y, conf = kp[CARRY_WRIST]
+    inside = bool(0 <= x < width and 0 <= y < height)
+    return (not behind_torso(kp, box), bool(conf > SEEN), inside, float(conf))
+
+
+def _line(ix, agent: int, view: int, t_q: int, lo: int, hi: int) -> tuple[np.ndarray | None, float]:  # type: ignore[no-untyped-def]
+    """Seen wrist keypoints of ``agent`` in ``view`` at frames ``t_q+lo .. t_q+hi`` fitted by a line.
+
+    Returns the line's (2,) pixel at ``t_q`` and its RMS residual (pixels; inf when fewer
+    than three seen keypoints), or ``(None, inf)``.
+    """
+    dt_all = ix.a_frame - t_q
+    near = np.flatnonzero((ix.a_view == view) & (ix.a_ent == agent) & (dt_all >= lo) & (dt_all <= hi))
+    kp = np.asarray(ix.poses[view].keypoints[ix.a_row[near], CARRY_WRIST], np.float64)
+    seen = kp[:, 2] > SEEN
+    dt = dt_all[near][seen].astype(np.float64)
+    if len(dt) < 3 or np.ptp(dt) == 0:
+        return None, float("inf")
+    design = np.column_stack([np.ones_like(dt), dt])
+    coef, *_ = np.linalg.lstsq(design, kp[seen, :2], rcond=None)
+    resid = kp[seen, :2] - design @ coef
+    return coef[0], float(np.sqrt(np.sum(resid**2) / (len(dt) - 2)))
+
+
+def wrist_point(ix, agent: int, view: int, t_q: int, row: int) -> np.ndarray:  # type: ignore[no-untyped-def]
+    """(2,) pixel of ``agent``'s carrying wrist in ``view`` at ``t_q`` (see the module doc).
+
+    ``row`` is the agent's pose row in that view at ``t_q`` (its keypoint is the fallback).
+    """
+    point, rms = _line(ix, agent, view, t_q, -WRIST_WINDOW, WRIST_WINDOW)
+    sides = [_line(ix, agent, view, t_q, -WRIST_SIDE, 0), _line(ix, agent, view, t_q, 0, WRIST_SIDE)]
+    side_point, side_rms = min(sides, key=lambda s: s[1])
+    if side_point is not None and (point is None or rms > JUMP_FACTOR * side_rms):
+        point = side_point
+    if point is None:
+        point = np.asarray(ix.poses[view].keypoints[row, CARRY_WRIST, :2], np.float64)
+    return point
+
+
+def wrist_box(ix, agent: int, t_q: int, recent: np.ndarray) -> tuple[int, np.ndarray] | None:  # type: ignore[no-untyped-def]
+    """``(view, (4,) box px)`` of a held, undetected object on its holder ``agent``'s carrying wrist.
+
+    ``ix`` is :class:`queries.exp1._Index`; ``recent`` (4,) the entity's latest detection box
+    (its aspect is kept). None when the fusion assigned the agent no person detection at ``t_q``.
+    """
+    here = np.flatnonzero((ix.a_frame == t_q) & (ix.a_ent == agent))
+    if len(here) == 0:
+        return None
+    j = int(max(here.tolist(), key=lambda i: _view_rank(ix, i)))
+    view = int(ix.a_view[j])
+    wrist = wrist_point(ix, agent, view, t_q, int(ix.a_row[j]))
+    near = np.flatnonzero((ix.a_view == view) & (ix.a_ent == agent) & (np.abs(ix.a_frame - t_q) <= WRIST_WINDOW))
+    h = CUP_TO_PERSON * float(np.median(np.asarray(ix.poses[view].box[ix.a_row[near], 3], np.float64)))
+    w = h * float(recent[2] / recent[3]) if recent[3] > 0 else 0.7 * h
+    return view, np.array([wrist[0] - w / 2, wrist[1] - h / 2, w, h])
+
+
+def held_snap(ix, point: np.ndarray, t_q: int, h: float) -> tuple[int, np.ndarray] | None:  # type: ignore[no-untyped-def]
+    """A held, undetected entity whose holder is unseen: the detection nearest its fused position.
+
+    ``point`` (3,) the entity's fused position (metres, hand height), ``h`` its latest box height
+    (px). The hand is not observed, so the radius is ``HELD_SNAP`` box heights; None when no view
+    has a detection that near.
+    """
+    best: tuple[float, int, np.ndarray] | None = None
+    for view in range(len(ix.tables)):
+        uv = ix.project(point[None, :], view)[0]
+        cand = ix.raw_boxes(view, t_q)
+        if not np.isfinite(uv[0]) or len(cand) == 0:
+            continue
+        centres = cand[:, :2] + cand[:, 2:] / 2
+        d = np.linalg.norm(centres - (uv - np.array([0.0, h / 2])), axis=1)
+        j = int(d.argmin())
+        if d[j] <= HELD_SNAP * cand[j, 3] and (best is None or d[j] < best[0]):
+            best = (float(d[j]), view, cand[j])
+    return None if best is None else (best[1], best[2])
