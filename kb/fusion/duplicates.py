@@ -144,7 +144,9 @@ class DuplicateRules:
         keep = norm(pos[ci] - pos[cj], axis=1) < md
         i, j = ci[keep], cj[keep]  # row-major, as np.nonzero of the upper triangle
         if self.cfg.merge_held and np.count_nonzero(h):  # two entities in one hand (never free: disjoint)
-            hi, hj = np.nonzero((h[:, None] > 0) & (h[:, None] == h[None, :]))
+            k = np.flatnonzero(h > 0)  # held entities, ascending: their pairs in the all-pairs order
+            a, b = np.nonzero(h[k][:, None] == h[k][None, :])
+            hi, hj = k[a], k[b]
             upper = hi < hj
             i, j = np.concatenate([i, hi[upper]]), np.concatenate([j, hj[upper]])
             order = np.argsort(i * len(live) + j, kind="stable")

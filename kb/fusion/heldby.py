@@ -115,14 +115,16 @@ class HeldByRules:
         if not np.count_nonzero(s_pair > 0):  # no held pair: every seen object's count restarts
             objs.rest[ent] = 0
             return s_pair
-        rests = (s_pair > 0) & on_surfaces(free, sf, 1e-6) & (np.linalg.norm(held - free, axis=1) <= self.cfg.rest_metres)
+        hp = np.flatnonzero(s_pair > 0)  # the tests of the held pairs only (row by row, the same values)
+        rests = np.zeros(len(ent), dtype=bool)
+        rests[hp] = on_surfaces(free[hp], sf, 1e-6) & (np.linalg.norm(held[hp] - free[hp], axis=1) <= self.cfg.rest_metres)
         any_rest = np.zeros(len(objs), dtype=bool)
         any_rest[ent[rests]] = True
         seen = np.zeros(len(objs), dtype=bool)
         seen[ent] = True
         objs.rest[seen] = np.where(any_rest[seen], objs.rest[seen] + 1, 0)
         down = rests & (objs.rest[ent] >= self.cfg.rest_after)
-        if not down.any():
+        if not np.count_nonzero(down):
             return s_pair
         out = s_pair.copy()
         out[(objs.rest[ent] >= self.cfg.rest_after) & (s_pair > 0)] = 0
@@ -224,9 +226,11 @@ class HeldByRules:
         """
         objs, agents = self.objects, self.agents
         taker = objs.taker
-        taker[seen | (objs.holder > 0)] = 0
-        objs.clear_miss = np.where(seen | (objs.holder > 0), 0, objs.clear_miss + clear)
-        vanished = (objs.holder == 0) & ~seen & (objs.missing == 1) & objs.alive
+        free = objs.holder == 0
+        busy = seen | ~free  # seen or held: no taker, no clear misses
+        taker[busy] = 0
+        objs.clear_miss = np.where(busy, 0, objs.clear_miss + clear)
+        vanished = ~busy & (objs.missing == 1) & objs.alive
         if len(agents) and np.count_nonzero(vanished):
             vanished &= self.rig.visible(objs.pos).any(axis=0) if in_view is None else in_view
             dist = np.linalg.norm(objs.pos[:, None, :2] - agents.pos[None, :, :2], axis=2)
@@ -234,7 +238,7 @@ class HeldByRules:
             nearest = dist.argmin(axis=1)
             near = dist[np.arange(len(objs)), nearest] <= self.cfg.reach
             taker[vanished & near] = nearest[vanished & near] + 1
-        take = (taker > 0) & (objs.missing >= self.cfg.take_after) & (objs.holder == 0)
+        take = (taker > 0) & (objs.missing >= self.cfg.take_after) & free
         take &= objs.clear_miss >= self.cfg.clear_after
         if self.cfg.off_surface_held and len(self.cfg.surfaces) and len(agents):
             take |= self._off_surface(seen)
