@@ -8,9 +8,12 @@ c00 (h01 put the look-alike c01 beside it).
 The first test asks the rule base over the simulator's true events (no perception), fast. The
 second runs the whole ``beliefkb demo`` (about 25 s): today the fusion swaps the two look-alike
 cups at h01's put, so the pipeline's "c00" is h01's cup until then and the explanation reads
-"h00 saw put(h01,c00,table1)". The cause is inside kb/fusion (free_rows_of_held and
-_off_surface, traced in /work/notes/fusion-changes.md, 16:50 UTC request); the test is a strict
-xfail until that is fixed, so it fails (XPASS) the day the explanation comes out right.
+"h00 saw put(h01,c00,table1)". The cause is inside kb/fusion (free_rows_of_held moves a resting
+cup's own row off the table when a look-alike's detection gives it one held pair, then
+_off_surface takes it; traced in /work/notes/fusion-changes.md, 16:30 UTC request, where
+restricting free_rows_of_held to objects already held was checked to give the right
+explanation on the demo's detections). The test is a strict xfail until that is fixed, so it
+fails (XPASS) the day the explanation comes out right.
 """
 
 from __future__ import annotations
@@ -60,7 +63,7 @@ def test_true_events_explanation_names_h00_for_her_put():
 
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="kb/fusion swaps the twin cups at h01's put "
-                   "(request in /work/notes/fusion-changes.md, 16:50 UTC)")  # fmt: skip
+                   "(request in /work/notes/fusion-changes.md, 16:30 UTC)")  # fmt: skip
 def test_demo_explanation_names_the_person_who_put_c00(tmp_path: Path):
     from perception.sim.api import build_scene
     from queries.demo_sim import DemoOptions, run_demo
