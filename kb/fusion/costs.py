@@ -93,11 +93,18 @@ def _total(w: EnergyWeights, terms: tuple, shape: tuple[int, ...]) -> np.ndarray
     """
     weights = (w.motion, w.transition, w.appearance, w.spatial, w.attribute, w.detection,
                w.classification)  # fmt: skip
-    energy = np.zeros(shape, dtype=np.float64)
+    energy = None
     for weight, term in zip(weights, terms, strict=True):
         if term is not None and weight != 0.0:
-            energy += term if weight == 1.0 else weight * term
-    return energy
+            t = term if weight == 1.0 else weight * term
+            if energy is not None:
+                energy += t
+            elif np.shape(t) == shape:  # 0.0 + t, without the zeros (x + 0.0 == 0.0 + x, -0.0 included)
+                energy = np.add(t, 0.0, dtype=np.float64)
+            else:
+                energy = np.zeros(shape, dtype=np.float64)
+                energy += t
+    return np.zeros(shape, dtype=np.float64) if energy is None else energy
 
 
 def agent_cost(x: CostInputs, cfg: FusionConfig):  # type: ignore[no-untyped-def]

@@ -166,6 +166,8 @@ class HeldByRules:
     def _carry(self, seen: np.ndarray) -> None:
         """Held objects not seen this frame travel with their holder."""
         objs, agents = self.objects, self.agents
+        if not np.count_nonzero(objs.holder):
+            return
         carried = np.flatnonzero((objs.holder > 0) & ~seen)
         if len(carried) == 0:
             return
@@ -200,13 +202,19 @@ class HeldByRules:
         """
         return self._clear_and_visible(agents)[0]
 
-    def _clear_and_visible(self, agents: ViewBatch) -> tuple[np.ndarray, np.ndarray]:
-        """(N,) bool :meth:`_in_clear_view`, and (N,) bool: in some view at all (one projection)."""
+    def _clear_and_visible(self, agents: ViewBatch, busy: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """(N,) bool :meth:`_in_clear_view`, and (N,) bool: in some view at all (one projection).
+
+        ``busy`` (N,) bool: objects whose clear view is not needed (seen or held: :meth:`_take` reads
+        neither flag of them); when every object is busy the occlusion test is skipped.
+        """
         pos = self.objects.pos
         uv, vis = self.rig.project(pos)  # (V, 2, N), (V, N)
         self._projected = (pos.copy(), vis)  # for the next frame's missed prices, if no object moves
         in_view = vis.any(axis=0)
         if not self.cfg.occlusion or len(agents) == 0 or len(pos) == 0:
+            return in_view, in_view
+        if busy is not None and np.count_nonzero(busy) == len(busy):
             return in_view, in_view
         p_uv = uv[agents.view]  # (A, 2, N): each person against the objects in its own view
         half = (self.cfg.occluder_width / 2 * agents.height)[:, None]

@@ -211,7 +211,7 @@ class JointFusion(HeldByRules, DuplicateRules):
         self._carry(seen)
         if self.cfg.stow_after > 0 and len(self.cfg.hiding):
             self._stow(seen)
-        self._take(seen, *self._clear_and_visible(agents))
+        self._take(seen, *self._clear_and_visible(agents, seen | (self.objects.holder != 0)))
         if self.cfg.merge_dist > 0:
             self._merge()
         if self.cfg.takeover_metres > 0:
