@@ -96,6 +96,7 @@ def _object_tracks(plan: Plan, body: np.ndarray, T: int) -> tuple[np.ndarray, np
     obj_pos = np.zeros((T, n_obj, 3), dtype=np.float32)
     held_by = np.full((T, n_obj), -1, dtype=np.int8)
     place_of = np.full((T, n_obj), -1, dtype=np.int8)
+    grasped = np.full((T, n_obj), -1, dtype=np.int64)  # frame of the grasp, while held
     for o in range(n_obj):
         h = KINDS[w.objects[o].kind][2]
         # state from frame 0: resting or held
@@ -113,11 +114,34 @@ def _object_tracks(plan: Plan, body: np.ndarray, T: int) -> tuple[np.ndarray, np
                 continue
             if agent >= 0:
                 held_by[f0:f1, o] = agent
+                grasped[f0:f1, o] = f0
                 obj_pos[f0:f1, o] = body[f0:f1, agent, 10] - np.array([0.0, 0.0, h / 2.0], np.float32)
             else:
                 place_of[f0:f1, o] = place
                 obj_pos[f0:f1, o] = slot
+    _left_hands(w, body, held_by, grasped, obj_pos)
     return obj_pos, held_by, place_of
+
+
+def _left_hands(w: World, body: np.ndarray, held_by: np.ndarray, grasped: np.ndarray, obj_pos: np.ndarray) -> None:
+    """An agent holding several objects has the one grasped last in the right hand (the
+    reaching arm) and the others in the left hand (left wrist, keypoint 9), in place.
+
+    Until 2026-12-13 every held object was at the right wrist, so two look-alikes carried
+    together were at one point and no tracker could tell which one was put down
+    (fig4_noodle_same: h01 carries n01 and takes n00)."""
+    heights = np.array([KINDS[o.kind][2] for o in w.objects], dtype=np.float32)
+    cols = np.arange(held_by.shape[1])
+    for a in range(body.shape[1]):
+        mine = held_by == a
+        several = mine.sum(axis=1) >= 2
+        if not several.any():
+            continue
+        latest = np.where(mine, grasped, -1).argmax(axis=1)
+        left = mine & several[:, None] & (cols[None, :] != latest[:, None])
+        f, o = np.nonzero(left)
+        obj_pos[f, o] = body[f, a, 9]
+        obj_pos[f, o, 2] -= heights[o] / 2.0
 
 
 def _room_events(w: World, agent_room: np.ndarray) -> list[SimEvent]:

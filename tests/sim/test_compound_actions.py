@@ -108,3 +108,24 @@ def test_every_hand_change_is_a_take_or_put(seed: int) -> None:
                 want.append((int(f), "take", spec.name))
     assert got == sorted(want)
     assert len(want) > 4
+
+
+def test_second_object_is_carried_in_the_left_hand() -> None:
+    """fig4_noodle_same: h01 carries n01 and takes n00; the one grasped last is in the right
+    hand, the other at the left wrist (not at one point, where look-alikes are one blob)."""
+    from perception.sim.layout import default_world
+    from perception.sim.scene import simulate
+    from perception.sim.world import KINDS
+
+    tl = simulate("fig4_noodle_same", default_world(1), 2506)
+    w = tl.world
+    n0, n1, h01 = w.object_index("n00"), w.object_index("n01"), w.agent_index("h01")
+    both = np.flatnonzero((tl.held_by[:, n0] == h01) & (tl.held_by[:, n1] == h01))
+    assert len(both) > 30
+    half = np.array([0.0, 0.0, KINDS["noodle"][2] / 2.0], dtype=np.float32)
+    f = both[len(both) // 2]
+    assert np.allclose(tl.obj_pos[f, n0] + half, tl.body[f, h01, 10])  # n00, grasped last: right
+    assert np.allclose(tl.obj_pos[f, n1] + half, tl.body[f, h01, 9])  # n01: left
+    assert np.linalg.norm(tl.obj_pos[f, n0] - tl.obj_pos[f, n1]) > 0.2
+    alone = np.flatnonzero((tl.held_by[:, n1] == h01) & (tl.held_by[:, n0] < 0))
+    assert np.allclose(tl.obj_pos[alone, n1] + half, tl.body[alone, h01, 10])
