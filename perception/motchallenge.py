@@ -103,7 +103,7 @@ def row_error(path: Path, line: int, field: str, found: object, expected: str) -
 
 def _read_text(path: Path) -> str:
     try:
-        return path.read_text(encoding="utf-8")
+        return path.read_text(encoding="utf-8-sig")  # a byte-order mark, if any, is not part of row 1
     except OSError as err:
         msg = f"{path}: cannot read: {err.strerror}; expected a MOTChallenge text file ({_HEAD})"
         raise PerceptionInputError(msg) from err

@@ -37,6 +37,12 @@ def test_rows_read_in_file_order_with_line_numbers_and_defaults(tmp_path: Path):
     assert t.extra.tolist() == [[-1, -1, -1], [-1, -1, -1], [2, 0.5, 7]]
 
 
+def test_a_byte_order_mark_is_not_part_of_the_first_frame(tmp_path: Path):
+    path = tmp_path / "det.txt"
+    path.write_bytes(b"\xef\xbb\xbf" + GOOD.encode() + b"\r\n")
+    assert read_mot_table(path).frame.tolist() == [0]
+
+
 def test_empty_file_gives_an_empty_table(tmp_path: Path):
     t = read_mot_table(_file(tmp_path, ""))
     assert len(t) == 0
