@@ -246,7 +246,7 @@ def _answer_one(ix: _Index, entity: int, t_q: int) -> tuple[int, np.ndarray]:
     if recent is None or len(at) == 0:
         return -1, np.zeros(4)
     if ix.snap and ix.held(t_q, int(at[0])):
-        found = wrist_box(ix, ix.holder(t_q, int(at[0])) - 1, t_q, recent[1])
+        found = wrist_box(ix, ix.holder(t_q, int(at[0])) - 1, t_q, entity)
         if found is not None:
             return found
         found = held_snap(ix, pos[at[0]], t_q, recent[1][3])

@@ -6,8 +6,8 @@ holder there: the person detections the fusion assigned to agent ``j`` in each v
 COCO-17 keypoints. The object is in the carrying hand (:data:`CARRY_WRIST`).
 
 - **View** (:func:`wrist_box`): among the views where the holder has a person detection at
-  ``t_q``, the first by (not :func:`behind_torso`, wrist keypoint seen, wrist inside the
-  image, wrist confidence). A keypoint's confidence says whether *another* body or the
+  ``t_q``, the first by (wrist inside the image, not :func:`behind_torso`, wrist keypoint
+  seen, wrist confidence). A keypoint's confidence says whether *another* body or the
   furniture hides it, not the holder's own torso, which hides a carried cup from a camera
   behind the person; so the torso test uses the pose's geometry: the person's back faces the
   view (left shoulder and hip drawn left of the right ones) and the wrist lies within
@@ -17,8 +17,11 @@ COCO-17 keypoints. The object is in the carrying hand (:data:`CARRY_WRIST`).
   keypoint's position is three times noisier); when that line fits more than
   :data:`JUMP_FACTOR` times worse than one over the :data:`WRIST_SIDE` frames on one side of
   ``t_q`` (the wrist's track jumps there), the one-sided line.
-- **Size**: :data:`CUP_TO_PERSON` x the holder's median person box height, aspect of the
-  entity's own latest detection.
+- **Size** (:func:`_cup_size`): the median of the entity's own detections in that view
+  nearest in time to ``t_q`` (within :data:`SIZE_SPAN` frames, before or after: the parse
+  graph covers the whole video); without one, :data:`CUP_TO_PERSON` x the holder's median
+  person box height at the median aspect of the entity's detections. The box is clipped to
+  the image, like the ground truth's.
 
 When the holder is not detected at ``t_q``, :func:`held_snap` answers the detection nearest
 the object's fused (hand-height) position in any view within :data:`HELD_SNAP` box heights.
@@ -55,6 +58,9 @@ SEEN = 0.5
 FACING_AWAY = 0.3
 #: Wrist within this many person box heights of the neck-pelvis line: inside the torso's outline.
 TORSO_HALF = 0.12
+#: The object's size in the chosen view: median of its own nearest detections there, within
+#: this many frames of t_q.
+SIZE_DETECTIONS, SIZE_SPAN = 5, 30
 HELD_SNAP = 6.0  # box heights: snapping radius of a held object's answer without its holder
 
 
@@ -82,7 +88,7 @@ def _view_rank(ix, j: int) -> tuple[bool, bool, bool, float]:  # type: ignore[no
     width, height = ix.rig.size[view]
     x, y, conf = kp[CARRY_WRIST]
     inside = bool(0 <= x < width and 0 <= y < height)
-    return (not behind_torso(kp, box), bool(conf > SEEN), inside, float(conf))
+    return (inside, not behind_torso(kp, box), bool(conf > SEEN), float(conf))
 
 
 def _line(ix, agent: int, view: int, t_q: int, lo: int, hi: int) -> tuple[np.ndarray | None, float]:  # type: ignore[no-untyped-def]
@@ -119,11 +125,29 @@ def wrist_point(ix, agent: int, view: int, t_q: int, row: int) -> np.ndarray:  #
     return point
 
 
-def wrist_box(ix, agent: int, t_q: int, recent: np.ndarray) -> tuple[int, np.ndarray] | None:  # type: ignore[no-untyped-def]
-    """``(view, (4,) box px)`` of a held, undetected object on its holder ``agent``'s carrying wrist.
+def _cup_size(ix, entity: int, view: int, t_q: int, person_h: float) -> tuple[float, float]:  # type: ignore[no-untyped-def]
+    """(w, h) px of ``entity``'s box in ``view`` near ``t_q``: the median of its own detections there.
 
-    ``ix`` is :class:`queries.exp1._Index`; ``recent`` (4,) the entity's latest detection box
-    (its aspect is kept). None when the fusion assigned the agent no person detection at ``t_q``.
+    The :data:`SIZE_DETECTIONS` detections of the entity in ``view`` nearest in time within
+    ``+-SIZE_SPAN`` frames (the object's distance to the camera barely changes); without one,
+    ``CUP_TO_PERSON`` x ``person_h`` at the median aspect of all the entity's detections.
+    """
+    mine = np.flatnonzero(ix.entity == entity)
+    here = mine[(ix.view[mine] == view) & (np.abs(ix.frame[mine] - t_q) <= SIZE_SPAN)]
+    if len(here):
+        nearest = here[np.argsort(np.abs(ix.frame[here] - t_q), kind="stable")[:SIZE_DETECTIONS]]
+        return float(np.median(ix.box[nearest, 2])), float(np.median(ix.box[nearest, 3]))
+    h = CUP_TO_PERSON * person_h
+    if len(mine) == 0:
+        return 0.7 * h, h
+    return h * float(np.median(ix.box[mine, 2] / np.maximum(ix.box[mine, 3], 1e-9))), h
+
+
+def wrist_box(ix, agent: int, t_q: int, entity: int) -> tuple[int, np.ndarray] | None:  # type: ignore[no-untyped-def]
+    """``(view, (4,) box px)`` of held, undetected ``entity`` on its holder ``agent``'s carrying wrist.
+
+    ``ix`` is :class:`queries.exp1._Index`. None when the fusion assigned the agent no person
+    detection at ``t_q``.
     """
     here = np.flatnonzero((ix.a_frame == t_q) & (ix.a_ent == agent))
     if len(here) == 0:
@@ -132,9 +156,16 @@ def wrist_box(ix, agent: int, t_q: int, recent: np.ndarray) -> tuple[int, np.nda
     view = int(ix.a_view[j])
     wrist = wrist_point(ix, agent, view, t_q, int(ix.a_row[j]))
     near = np.flatnonzero((ix.a_view == view) & (ix.a_ent == agent) & (np.abs(ix.a_frame - t_q) <= WRIST_WINDOW))
-    h = CUP_TO_PERSON * float(np.median(np.asarray(ix.poses[view].box[ix.a_row[near], 3], np.float64)))
-    w = h * float(recent[2] / recent[3]) if recent[3] > 0 else 0.7 * h
-    return view, np.array([wrist[0] - w / 2, wrist[1] - h / 2, w, h])
+    person_h = float(np.median(np.asarray(ix.poses[view].box[ix.a_row[near], 3], np.float64)))
+    w, h = _cup_size(ix, entity, view, t_q, person_h)
+    return view, _clip(np.array([wrist[0] - w / 2, wrist[1] - h / 2, w, h]), ix.rig.size[view])
+
+
+def _clip(box: np.ndarray, size: np.ndarray) -> np.ndarray:
+    """(4,) box clipped to the image ``size`` (width, height px), as the ground-truth boxes are."""
+    lo = np.clip(box[:2], 0.0, size)
+    hi = np.clip(box[:2] + box[2:], 0.0, size)
+    return np.concatenate([lo, hi - lo])
 
 
 def held_snap(ix, point: np.ndarray, t_q: int, h: float) -> tuple[int, np.ndarray] | None:  # type: ignore[no-untyped-def]

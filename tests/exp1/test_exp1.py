@@ -126,14 +126,20 @@ def test_failures_count_every_wrong_joint_answer(scene) -> None:  # type: ignore
 def test_wrist_box_is_centred_on_the_holders_wrist(scene) -> None:  # type: ignore[no-untyped-def]
     res = exp1.fuse_scene(scene, FusionConfig())
     ix = exp1._Index(scene, res)
-    if len(ix.a_frame) == 0:
-        pytest.skip("no person detected in this scene")
+    if len(ix.a_frame) == 0 or len(ix.entity) == 0:
+        pytest.skip("no person or object detected in this scene")
     j = len(ix.a_frame) // 2
     agent, t = int(ix.a_ent[j]), int(ix.a_frame[j])
-    view, box = exp1_held.wrist_box(ix, agent, t, np.array([0.0, 0.0, 7.0, 10.0]))
-    assert box[2] / box[3] == pytest.approx(0.7)  # the aspect of the entity's own detection
+    entity = int(ix.entity[len(ix.entity) // 2])
+    view, box = exp1_held.wrist_box(ix, agent, t, entity)
     here = np.flatnonzero((ix.a_frame == t) & (ix.a_ent == agent) & (ix.a_view == view))
+    person_h = scene.poses[view].box[ix.a_row[here[0]], 3]
     wrist = scene.poses[view].keypoints[ix.a_row[here[0]], exp1_held.CARRY_WRIST, :2]
     centre = box[:2] + box[2:] / 2
-    assert np.linalg.norm(centre - wrist) < 0.1 * scene.poses[view].box[ix.a_row[here[0]], 3]
-    assert exp1_held.wrist_box(ix, 999, t, np.array([0.0, 0.0, 7.0, 10.0])) is None  # no such agent
+    assert np.linalg.norm(centre - wrist) < 0.1 * person_h
+    own = (ix.entity == entity) & (ix.view == view) & (np.abs(ix.frame - t) <= exp1_held.SIZE_SPAN)
+    if own.any():  # the size of the entity's own detections in that view
+        assert ix.box[own, 3].min() <= box[3] <= ix.box[own, 3].max()
+    else:
+        assert box[3] == pytest.approx(exp1_held.CUP_TO_PERSON * person_h, rel=0.3)
+    assert exp1_held.wrist_box(ix, 999, t, entity) is None  # no such agent

@@ -55,3 +55,11 @@ def test_wrist_line_ignores_unseen_keypoints_and_follows_a_jump() -> None:
     got = wrist_point(_index(jumped, np.full(20, 0.9)), 0, 0, 10, 10)
     assert np.linalg.norm(got - (220.0, 140.0)) < 3.0  # the side before the jump, not a blend
     assert exp1_held.JUMP_FACTOR > 1
+
+
+def test_boxes_are_clipped_to_the_image_like_the_truth() -> None:
+    size = np.array([640.0, 480.0])
+    got = exp1_held._clip(np.array([-9.0, 470.0, 20.0, 20.0]), size)
+    assert np.allclose(got, [0.0, 470.0, 11.0, 10.0])
+    inside = np.array([10.0, 20.0, 30.0, 40.0])
+    assert np.array_equal(exp1_held._clip(inside, size), inside)
