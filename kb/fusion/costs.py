@@ -253,14 +253,6 @@ class _Shared:
             total = e if total is None else total + e
         return total
 
-    def columns(self, cols: np.ndarray) -> _Shared:
-        """The same terms for the proposals ``cols`` only."""
-        return _Shared(
-            appearance=None if self.appearance is None else self.appearance[:, cols],
-            attr=self.attr, attr_tilde=self.attr_tilde[cols],
-            log_prob=tuple(p[cols] for p in self.log_prob), detection=self.detection[cols],
-        )  # fmt: skip
-
     def appearance_at(self, r: np.ndarray, c: np.ndarray) -> np.ndarray | None:
         return None if self.appearance is None else self.appearance[r, c]
 
@@ -334,7 +326,8 @@ def object_cost(x: CostInputs, cfg: FusionConfig) -> ObjectCost:
     m = len(b)
     held = x.holder > 0
     expected = x.pos.copy()  # a held object moves with its holder (E_{L_o} and E_S)
-    if np.count_nonzero(held):
+    n_held = np.count_nonzero(held)
+    if n_held:
         kappa_prev = np.concatenate([x.kappa_prev, x.kappa[len(x.kappa_prev) :]])
         expected[held] += (x.kappa - kappa_prev)[x.holder[held] - 1]
     p = x.proposal_terms(cfg, 0)
@@ -346,23 +339,23 @@ def object_cost(x: CostInputs, cfg: FusionConfig) -> ObjectCost:
     forbid_free = d_free > (tolerance[None, :] + np.where(held, cfg.reach, 0.0)[:, None])
     trans_free, trans_held = _transition(cfg, x.holder, bool(len(x.kappa)))
     cost = _option_cost(cfg, d_free, trans_free, forbid_free, shared, dense)
-    state = np.zeros(cost.shape, dtype=np.int64)
-    # the held option is forbidden wherever no agent is within reach: only those columns
-    near_cols = near.nonzero()[0]
-    band = held_band(cfg, expected, x.missing) if cfg.held_z_speed > 0 and held.any() else None
-    if len(near_cols):
-        d_held = _finite(sp.spatial.distance.cdist(expected, world_held[near_cols]))
+    # the held option is forbidden wherever no agent is within reach; computed on every column
+    # (each pair's terms are element-wise, the same floats as on the near columns alone)
+    band = held_band(cfg, expected, x.missing) if cfg.held_z_speed > 0 and n_held else None
+    if np.count_nonzero(near):
+        near_cols = near.nonzero()[0]
+        d_held = _finite(sp.spatial.distance.cdist(expected, world_held))
         rows = np.flatnonzero(held) if band is not None else np.zeros(0, np.int64)
         if len(rows):  # held objects: along the ray near their height (lifted, put down)
             pts = ray_points(c[near_cols], d[near_cols], expected[rows], band[0][rows], band[1][rows])
-            d_held[rows] = _finite(norm(pts - expected[rows, None, :], axis=2))
-        forbid_held = d_held > tolerance[near_cols][None, :] + cfg.reach
-        sub = None if dense is None else tuple(None if t is None else t[:, near_cols] for t in dense)
-        cost_held = _option_cost(cfg, d_held, trans_held, forbid_held, shared.columns(near_cols), sub)
-        cost_free = cost[:, near_cols]
-        take_held = cost_held < cost_free
-        cost[:, near_cols] = np.where(take_held, cost_held, cost_free)
-        state[:, near_cols] = np.where(take_held, holder_next[near_cols][None, :], 0)
+            d_held[np.ix_(rows, near_cols)] = _finite(norm(pts - expected[rows, None, :], axis=2))
+        forbid_held = (d_held > tolerance[None, :] + cfg.reach) | ~near[None, :]
+        cost_held = _option_cost(cfg, d_held, trans_held, forbid_held, shared, dense)
+        take_held = cost_held < cost
+        cost = np.where(take_held, cost_held, cost)
+        state = np.where(take_held, holder_next[None, :], 0)
+    else:
+        state = np.zeros(cost.shape, dtype=np.int64)
     return ObjectCost(
         cost=cost,
         state=state,

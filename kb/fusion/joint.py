@@ -127,7 +127,9 @@ class _Entities:
 
     def prune(self, confirm_hits: int) -> None:
         """An entity not yet seen in ``confirm_hits`` frames dies at its first miss."""
-        self.alive &= ~((self.hits < confirm_hits) & (self.missing > 0))
+        young = self.hits < confirm_hits
+        if np.count_nonzero(young):
+            self.alive &= ~(young & (self.missing > 0))
 
 
 @dataclass(frozen=True, slots=True)
