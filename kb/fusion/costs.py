@@ -80,7 +80,9 @@ def _appearance(feat: np.ndarray | None, feat_tilde: np.ndarray, n: int) -> np.n
 
 def _finite(e: np.ndarray) -> np.ndarray:
     """Energies of pairs whose proposal has no world point (NaN) become inf (forbidden), in place."""
-    e[np.isnan(e)] = np.inf
+    nan = np.isnan(e)
+    if np.count_nonzero(nan):
+        e[nan] = np.inf
     return e
 
 
