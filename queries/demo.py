@@ -4,8 +4,8 @@ Steps (each timed, each with a progress bar on stderr): simulate a scene script
 (demo only) -> render every view to a video -> read the videos back -> built-in
 OpenCV detector -> joint fusion (:class:`kb.fusion.JointFusion`) -> runs of
 held/at state (:func:`kb.fusion.state_runs`) -> events (:func:`kb.events.extract_events`)
--> rule base (:class:`queries.engine.KB`) -> answers. :mod:`queries.report` draws the
-result as ``report.html``.
+-> rule base (:class:`queries.engine.KB`) -> answers (:mod:`queries.demo_answers`).
+:mod:`queries.report` draws the result as ``report.html``.
 
 Videos are processed every ``stride``-th simulator frame (the video holds only those
 frames, at ``fps / stride``); the fusion's per-frame speeds and delays are scaled by
@@ -98,7 +98,7 @@ class Pipeline:
     )  # renamed: entity = object order, value = names
     extraction: Any = None
     kb: Any = None
-    answers: list[Any] = field(default_factory=list)  # queries.report.QA
+    answers: list[Any] = field(default_factory=list)  # queries.demo_answers.QA
     timings: Timings = field(default_factory=Timings)
     notes: list[str] = field(default_factory=list)
 
@@ -358,18 +358,6 @@ def check_names_unique(names: Iterable[str], where: str) -> None:
         )
 
 
-@dataclass(frozen=True, slots=True)
-class QA:
-    """One question: the query asked, the pipeline's answers, the truth (if known), verdict."""
-
-    question: str
-    queries: tuple[str, ...]
-    answers: tuple[str, ...]
-    explanations: tuple[str, ...]
-    truth: str | None
-    correct: bool | None
-
-
 def reason(
     pipe: Pipeline,
     name: str,
@@ -395,56 +383,3 @@ def reason(
     pipe.kb = KB.from_scenario(pipe.extraction.scenario, list(rules))
     pipe.kb.graph()
     pipe.timings.reasoning += time.perf_counter() - start
-
-
-def where_text(
-    kb: Any, obj: str, believer: str | None
-) -> tuple[tuple[str, ...], tuple[str, ...], tuple[str, ...]]:
-    """Queries, answers ("at table2", "held by h02") and explanations of where ``obj`` is
-    (``believer`` None) or where ``believer`` thinks it is, at the last time point."""
-    wrap = (lambda f: f"believes({believer}, {f})") if believer else (lambda f: f)
-    queries = (wrap(f"at({obj}, P)"), wrap(f"held({obj}, A)"))
-    results = kb.ask_many(list(queries))
-    answers, why = [], []
-    for answers_q, label, var in zip(results, ("at", "held by"), ("P", "A"), strict=True):
-        for a in answers_q:
-            answers.append(f"{label} {a.bindings[var]}")
-            why.append(str(a.explanation) if a.explanation is not None else "")
-    return queries, tuple(answers), tuple(why)
-
-
-def ask_where(
-    pipe: Pipeline, question: str, obj: str, believer: str | None, truth: str | None, kb: Any = None
-) -> QA:
-    """Answer one "where is / where does X think" question; unknown names are answered as such.
-
-    ``kb`` defaults to the pipeline's KB (the demo also asks a KB built from the true events).
-    """
-    start = time.perf_counter()
-    kb = kb or pipe.kb
-    scen = kb.scenario
-    missing = [n for n in (obj, believer) if n and n not in scen.objects and n not in scen.agents]
-    if missing:
-        answers: tuple[str, ...] = (
-            f"not answerable: {', '.join(missing)} not identified by the pipeline",
-        )
-        qa = QA(question, (), answers, ("",), truth, False if truth else None)
-    else:
-        queries, answers, why = where_text(kb, obj, believer)
-        correct = None if truth is None else (answers == (truth,))
-        qa = QA(question, queries, answers or ("no answer",), why or ("",), truth, correct)
-    pipe.answers.append(qa)
-    pipe.timings.reasoning += time.perf_counter() - start
-    return qa
-
-
-def ask_query(pipe: Pipeline, text: str) -> QA:
-    """Answer one query of the query language (no ground truth)."""
-    start = time.perf_counter()
-    answers = pipe.kb.ask(text)
-    shown = tuple(", ".join(f"{k} = {v}" for k, v in a.bindings.items()) or "yes" for a in answers)
-    why = tuple(str(a.explanation) if a.explanation is not None else "" for a in answers)
-    qa = QA(text, (text,), shown or ("no",), why or ("",), None, None)
-    pipe.answers.append(qa)
-    pipe.timings.reasoning += time.perf_counter() - start
-    return qa

@@ -22,7 +22,6 @@ from kb.errors import PerceptionInputError
 from kb.model import Event, ObjectSpec, Scenario, Term
 from queries.demo import (
     Pipeline,
-    ask_where,
     default_names,
     fuse,
     name_from_truth,
@@ -31,6 +30,7 @@ from queries.demo import (
     reason,
     scenario_places,
 )
+from queries.demo_answers import ask_where
 
 log = logging.getLogger(__name__)
 

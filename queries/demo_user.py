@@ -27,7 +27,6 @@ from perception.detection_files import ViewFiles, read_view_files
 from perception.records import Detection, Pose
 from queries.demo import (
     Pipeline,
-    ask_query,
     default_names,
     fuse,
     progress,
@@ -35,6 +34,7 @@ from queries.demo import (
     reason,
     scenario_places,
 )
+from queries.demo_answers import ask_query
 
 log = logging.getLogger(__name__)
 

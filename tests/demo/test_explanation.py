@@ -45,7 +45,8 @@ def test_cited_events_are_parsed_from_an_explanation():
 
 def test_true_events_explanation_names_h00_for_her_put():
     from perception.sim.api import build_scene
-    from queries.demo import Pipeline, ask_where
+    from queries.demo import Pipeline
+    from queries.demo_answers import ask_where
     from queries.demo_sim import truth_scenario
     from queries.engine import KB
 
