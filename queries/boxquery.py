@@ -45,6 +45,10 @@ PREDECESSORS = True
 PREDECESSOR_OVERLAP = 30
 #: A predecessor's track ends at its last detection (the fusion keeps unseen objects alive).
 SEEN_TRACKS = True
+#: Step 2, last fallback: without a belief at ``t_q`` (e.g. the object still "held" because
+#: the parse's put comes late), the belief at the nearest event frame up to this many frames
+#: before or after ``t_q`` (0: off).
+TIME_SLACK = 60
 #: Step 3: when the look-alike nearest the believed place has no detection at ``t_q`` (its
 #: box would be drawn), another look-alike on the same place (within ``ON_PLACE`` m of its
 #: region) that has one is answered instead: both rest where the person thinks.
@@ -277,6 +281,8 @@ class BoxQA:
         places = self.beliefs(asks)
         if self.predecessors:
             places = self._via_predecessors(asks, places)
+        if TIME_SLACK:
+            places = self._near_in_time(asks, places)
         read = iter(places)
         out = []
         for o, a, t_q in located:
@@ -334,6 +340,25 @@ class BoxQA:
                 if p is not None:
                     places[i] = p
             current = {i: o for (i, o), p in zip(list(current.items()), got, strict=True) if p is None}
+        return places
+
+    def _near_in_time(self, asks: list[tuple[str, str, int]], places: list[str | None]) -> list[str | None]:
+        """For asks without a belief, the belief just before the nearest extracted event at most
+        ``TIME_SLACK`` frames before ``t_q``, or just after one at most that far after it,
+        nearest first: a tolerance for the parse's event timing (puts seen late, takes early)."""
+        places = list(places)
+        frames = np.asarray(self.parse.extraction.frames, dtype=np.int64)
+        todo = {i: a for i, (a, p) in enumerate(zip(asks, places, strict=True)) if p is None}
+        tries: list[tuple[int, int, int]] = []  # (distance, ask, frame)
+        for i, (_, _, t) in todo.items():
+            near = frames[(frames >= t - TIME_SLACK) & (frames <= t + TIME_SLACK)]
+            for f in sorted(set(near.tolist())):
+                tries.append((abs(f - t), i, f if f > t else f - 1))
+        tries.sort()
+        got = self.beliefs([(todo[i][0], todo[i][1], f) for _, i, f in tries])
+        for (_, i, _), p in zip(tries, got, strict=True):
+            if p is not None and places[i] is None:
+                places[i] = p
         return places
 
     def single_view(self, queries: list[tuple], view: int = 0) -> list[BoxAnswer]:

@@ -50,6 +50,9 @@ AGENT_GAP_FROM_START = True
 PRESENT_HOLDERS = True
 #: Vote the detections' content readings per state run into ``set`` events (queries/exp2_state.py).
 STATES = True
+#: Undo identity switches between a carried object and its resting look-alike
+#: (queries/exp2_swaps.py).
+SWITCHES = True
 #: Appearance vocabulary of the voted attributes: detector label as ``kind``.
 CLASSES = {"colour": COLOURS, "material": MATERIALS, "kind": LABELS}
 
@@ -207,6 +210,12 @@ def parse_from_fusion(scene, config: FusionConfig | None = None, reid: bool = RE
 
         res = reidentify_agents(res, scene.poses, scene.n_frames)
     n_ent = int(res.entity.max()) + 1 if len(res.entity) else 0
+    if SWITCHES:
+        from queries.exp2_swaps import undo_switches
+
+        looks = _vote(scene, res.assigned, n_ent)
+        res = undo_switches(res, places_of(scene.world)[0], scene.n_frames - 1,
+                            lambda x, y: x in looks and looks[x] == looks.get(y))
     votes = _vote(scene, res.assigned, n_ent)
     names = tuple(f"o{e}" if e in votes else "" for e in range(n_ent))
     n_ag = int(res.agent.max()) + 1 if len(res.agent) else 0
