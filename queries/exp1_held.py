@@ -16,7 +16,8 @@ COCO-17 keypoints. The object is in the carrying hand (:data:`CARRY_WRIST`).
   detections in that view within ``+-WRIST_WINDOW`` frames (seen keypoints only: an occluded
   keypoint's position is three times noisier); when that line fits more than
   :data:`JUMP_FACTOR` times worse than one over the :data:`WRIST_SIDE` frames on one side of
-  ``t_q`` (the wrist's track jumps there), the one-sided line.
+  ``t_q`` (the wrist's track jumps there), the one-sided line; then triangulated with the
+  same estimate in the other views that see the wrist and projected back (:func:`_across_views`).
 - **Size** (:func:`_cup_size`): the median of the entity's own detections in that view
   nearest in time to ``t_q`` (within :data:`SIZE_SPAN` frames, before or after: the parse
   graph covers the whole video); without one, :data:`CUP_TO_PERSON` x the holder's median
@@ -36,7 +37,7 @@ import numpy as np
 
 log = logging.getLogger(__name__)
 
-__all__ = ["CARRY_WRIST", "CUP_TO_PERSON", "behind_torso", "held_snap", "wrist_box", "wrist_point"]
+__all__ = ["CARRY_WRIST", "CUP_TO_PERSON", "behind_torso", "held_snap", "triangulate", "wrist_box", "wrist_point"]
 
 #: COCO-17 index of the carrying wrist (right): the true box of a held, visible cup is centred on
 #: it (training scene 1003, all four views).
@@ -143,6 +144,34 @@ def _cup_size(ix, entity: int, view: int, t_q: int, person_h: float) -> tuple[fl
     return h * float(np.median(ix.box[mine, 2] / np.maximum(ix.box[mine, 3], 1e-9))), h
 
 
+def triangulate(P: np.ndarray, uv: np.ndarray) -> np.ndarray:
+    """(3,) world point (metres) seen at pixels ``uv`` (N, 2) by cameras ``P`` (N, 3, 4); N >= 2 (DLT)."""
+    rows = np.concatenate([uv[:, :1] * P[:, 2] - P[:, 0], uv[:, 1:] * P[:, 2] - P[:, 1]])
+    _, _, vt = np.linalg.svd(rows)
+    return vt[-1, :3] / vt[-1, 3]
+
+
+def _across_views(ix, agent: int, view: int, t_q: int, own: np.ndarray) -> np.ndarray:  # type: ignore[no-untyped-def]
+    """(2,) the wrist in ``view``: ``own`` (its estimate there) triangulated with the other views'.
+
+    Every other view where the holder's detection at ``t_q`` has the wrist seen adds its
+    :func:`wrist_point`; the triangulated point is projected back into ``view`` (one view's
+    keypoint noise is reduced along the directions the others constrain). ``own`` alone when
+    no other view sees the wrist.
+    """
+    here = np.flatnonzero((ix.a_frame == t_q) & (ix.a_ent == agent) & (ix.a_view != view))
+    uvs, cams = [own], [ix.rig.P[view]]
+    for j in here.tolist():
+        v, row = int(ix.a_view[j]), int(ix.a_row[j])
+        if ix.poses[v].keypoints[row, CARRY_WRIST, 2] > SEEN:
+            uvs.append(wrist_point(ix, agent, v, t_q, row))
+            cams.append(ix.rig.P[v])
+    if len(uvs) < 2:
+        return own
+    uv = ix.project(triangulate(np.array(cams), np.array(uvs))[None], view)[0]
+    return uv if np.isfinite(uv[0]) else own
+
+
 def wrist_box(ix, agent: int, t_q: int, entity: int) -> tuple[int, np.ndarray] | None:  # type: ignore[no-untyped-def]
     """``(view, (4,) box px)`` of held, undetected ``entity`` on its holder ``agent``'s carrying wrist.
 
@@ -154,7 +183,7 @@ def wrist_box(ix, agent: int, t_q: int, entity: int) -> tuple[int, np.ndarray] |
         return None
     j = int(max(here.tolist(), key=lambda i: _view_rank(ix, i)))
     view = int(ix.a_view[j])
-    wrist = wrist_point(ix, agent, view, t_q, int(ix.a_row[j]))
+    wrist = _across_views(ix, agent, view, t_q, wrist_point(ix, agent, view, t_q, int(ix.a_row[j])))
     near = np.flatnonzero((ix.a_view == view) & (ix.a_ent == agent) & (np.abs(ix.a_frame - t_q) <= WRIST_WINDOW))
     person_h = float(np.median(np.asarray(ix.poses[view].box[ix.a_row[near], 3], np.float64)))
     w, h = _cup_size(ix, entity, view, t_q, person_h)

@@ -63,3 +63,14 @@ def test_boxes_are_clipped_to_the_image_like_the_truth() -> None:
     assert np.allclose(got, [0.0, 470.0, 11.0, 10.0])
     inside = np.array([10.0, 20.0, 30.0, 40.0])
     assert np.array_equal(exp1_held._clip(inside, size), inside)
+
+
+def test_triangulate_recovers_a_point_seen_by_two_cameras() -> None:
+    k = np.array([[500.0, 0.0, 320.0], [0.0, 500.0, 240.0], [0.0, 0.0, 1.0]])
+    cams = []
+    for x in (0.0, 2.0):  # two cameras 2 m apart looking along +y
+        r = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
+        cams.append(k @ np.column_stack([r, -r @ np.array([x, 0.0, 1.5])]))
+    point = np.array([0.7, 3.0, 1.1])
+    uv = np.array([(c @ np.append(point, 1.0))[:2] / (c @ np.append(point, 1.0))[2] for c in cams])
+    assert np.allclose(exp1_held.triangulate(np.array(cams), uv), point, atol=1e-9)
