@@ -255,6 +255,14 @@ class _Shared:
             total = e if total is None else total + e
         return total
 
+    def columns(self, cols: np.ndarray) -> _Shared:
+        """The same terms for the proposals ``cols`` only."""
+        return _Shared(
+            appearance=None if self.appearance is None else self.appearance[:, cols],
+            attr=self.attr, attr_tilde=self.attr_tilde[cols],
+            log_prob=tuple(p[cols] for p in self.log_prob), detection=self.detection[cols],
+        )  # fmt: skip
+
     def appearance_at(self, r: np.ndarray, c: np.ndarray) -> np.ndarray | None:
         return None if self.appearance is None else self.appearance[r, c]
 
@@ -314,6 +322,39 @@ def _transition(cfg: FusionConfig, holder: np.ndarray, any_agent: bool) -> tuple
     return rows[:, 1:2], rows[:, 0:1] if any_agent else rows[:, 1:2]
 
 
+def _held_option(cfg: FusionConfig, x: CostInputs, p: ProposalTerms, cost: np.ndarray, near: np.ndarray,
+                 expected: np.ndarray, band, holder_next: np.ndarray, trans_held: np.ndarray, shared: _Shared,
+                 dense) -> tuple[np.ndarray, np.ndarray]:  # type: ignore[no-untyped-def]  # fmt: skip
+    """(N, M) cost, the cheaper of the free option ``cost`` and the held one, and (N, M) the state chosen.
+
+    The held option is forbidden wherever no agent is within reach (``near`` (M,) bool). Few
+    pairs (``dense``): computed on every column with the others forbidden (element-wise terms,
+    the same floats as on the near columns alone, fewer array operations); many pairs: on the
+    near columns only (fewer elements).
+    """
+    near_cols = near.nonzero()[0]
+    cols = slice(None) if dense is not None else near_cols
+    d_held = _finite(sp.spatial.distance.cdist(expected, p.world_held[cols]))
+    rows = np.flatnonzero(x.holder > 0) if band is not None else np.zeros(0, np.int64)
+    if len(rows):  # held objects: along the ray near their height (lifted, put down)
+        pts = ray_points(p.centre[near_cols], p.ray[near_cols], expected[rows], band[0][rows], band[1][rows])
+        at = np.ix_(rows, near_cols) if dense is not None else rows
+        d_held[at] = _finite(norm(pts - expected[rows, None, :], axis=2))
+    if dense is not None:
+        forbid_held = (d_held > p.tolerance[None, :] + cfg.reach) | ~near[None, :]
+        cost_held = _option_cost(cfg, d_held, trans_held, forbid_held, shared, dense)
+        take_held = cost_held < cost
+        return np.where(take_held, cost_held, cost), np.where(take_held, holder_next[None, :], 0)
+    forbid_held = d_held > p.tolerance[near_cols][None, :] + cfg.reach
+    cost_held = _option_cost(cfg, d_held, trans_held, forbid_held, shared.columns(near_cols), None)
+    cost_free = cost[:, near_cols]
+    take_held = cost_held < cost_free
+    state = np.zeros(cost.shape, dtype=np.int64)
+    cost[:, near_cols] = np.where(take_held, cost_held, cost_free)
+    state[:, near_cols] = np.where(take_held, holder_next[near_cols][None, :], 0)
+    return cost, state
+
+
 def object_cost(x: CostInputs, cfg: FusionConfig) -> ObjectCost:
     """Objects: E_{L_o} + E_ST + E_A + E_S + E_Attr + E_D + E_C, minimised over the state.
 
@@ -341,21 +382,9 @@ def object_cost(x: CostInputs, cfg: FusionConfig) -> ObjectCost:
     forbid_free = d_free > (tolerance[None, :] + np.where(held, cfg.reach, 0.0)[:, None])
     trans_free, trans_held = _transition(cfg, x.holder, bool(len(x.kappa)))
     cost = _option_cost(cfg, d_free, trans_free, forbid_free, shared, dense)
-    # the held option is forbidden wherever no agent is within reach; computed on every column
-    # (each pair's terms are element-wise, the same floats as on the near columns alone)
     band = held_band(cfg, expected, x.missing) if cfg.held_z_speed > 0 and n_held else None
     if np.count_nonzero(near):
-        near_cols = near.nonzero()[0]
-        d_held = _finite(sp.spatial.distance.cdist(expected, world_held))
-        rows = np.flatnonzero(held) if band is not None else np.zeros(0, np.int64)
-        if len(rows):  # held objects: along the ray near their height (lifted, put down)
-            pts = ray_points(c[near_cols], d[near_cols], expected[rows], band[0][rows], band[1][rows])
-            d_held[np.ix_(rows, near_cols)] = _finite(norm(pts - expected[rows, None, :], axis=2))
-        forbid_held = (d_held > tolerance[None, :] + cfg.reach) | ~near[None, :]
-        cost_held = _option_cost(cfg, d_held, trans_held, forbid_held, shared, dense)
-        take_held = cost_held < cost
-        cost = np.where(take_held, cost_held, cost)
-        state = np.where(take_held, holder_next[None, :], 0)
+        cost, state = _held_option(cfg, x, p, cost, near, expected, band, holder_next, trans_held, shared, dense)
     else:
         state = np.zeros(cost.shape, dtype=np.int64)
     return ObjectCost(
