@@ -168,9 +168,9 @@ def _decomposed(cost: np.ndarray, missed: np.ndarray, new: np.ndarray) -> Assign
     the shortcut does not apply (then the padded matrix is solved).
     """
     finite = np.isfinite(cost)
-    if np.count_nonzero(np.isfinite(missed)) < len(missed) or np.count_nonzero(np.isfinite(new)) < len(new):
-        return None
     if np.count_nonzero(finite) > min(finite.shape):  # then some row or column has two
+        return None
+    if np.count_nonzero(np.isfinite(missed)) < len(missed) or np.count_nonzero(np.isfinite(new)) < len(new):
         return None
     if finite.sum(axis=0).max(initial=0) > 1 or finite.sum(axis=1).max(initial=0) > 1:
         return None

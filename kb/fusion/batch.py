@@ -87,6 +87,10 @@ def stack_views(views: Sequence[ViewProposals], kind: int) -> ViewBatch:
     )
 
 
+#: Up to this many (view, pixel) products :meth:`CameraRig.rays` multiplies every pixel by every view's
+#: rays; above, each view's pixels alone (the same products, checked equal on the frozen test inputs).
+RAYS_ALL_VIEWS = 4096
+
 #: (2,) pixel offset one row down the image.
 ONE_PIXEL_DOWN = np.array([0.0, 1.0])
 
@@ -134,8 +138,13 @@ class CameraRig:
 
     def rays(self, uv: np.ndarray, view: np.ndarray) -> np.ndarray:
         """(M, 3) world directions (not normalised) of the rays through pixels ``uv``."""
-        # every pixel through every view's rays (V, M, 3), then each pixel's own view
-        return (uv @ self._ray_uv + self._ray_1)[view, np.arange(len(uv))]
+        if len(self) * len(uv) <= RAYS_ALL_VIEWS:  # every pixel through every view's rays (V, M, 3), then its own
+            return (uv @ self._ray_uv + self._ray_1)[view, np.arange(len(uv))]
+        out = np.empty((len(uv), 3))  # many pixels (frames at once, many views): each view's own pixels only
+        for v in np.unique(view).tolist():
+            sel = np.flatnonzero(view == v)
+            out[sel] = uv[sel] @ self._ray_uv[v] + self._ray_1[v]
+        return out
 
     @staticmethod
     def on_plane(c: np.ndarray, d: np.ndarray, z: float | np.ndarray) -> np.ndarray:

@@ -49,3 +49,14 @@ def test_run_equals_step_batch() -> None:
     r1, r2 = one.result(), many.result()
     for field in dataclasses.fields(r1):
         assert _same(getattr(r1, field.name), getattr(r2, field.name)), field.name
+
+
+def test_rays_of_many_pixels_equal_all_views_product() -> None:
+    cams, _, _ = synthetic_views(16, 4, 1, 1, seed=5)
+    rig = CameraRig(cams)
+    rng = np.random.default_rng(5)
+    uv = rng.uniform([0.0, 0.0], [640.0, 480.0], (3000, 2))
+    view = np.sort(rng.integers(0, 16, 3000))
+    many = rig.rays(uv, view)  # 48,000 products: view by view
+    every = (uv @ rig._ray_uv + rig._ray_1)[view, np.arange(len(uv))]
+    assert many.dtype == every.dtype and np.array_equal(many, every)
