@@ -163,7 +163,7 @@ def _agent_events(parsed: ParsedScene, min_frames: int) -> tuple[list[Term], lis
     return init, events
 
 
-def _smooth(runs: list[StateRun], min_frames: int, noop_frames: int) -> list[StateRun]:
+def _smooth(runs: list[StateRun], min_frames: int, noop_frames: int, settle_frames: int = 0) -> list[StateRun]:
     """Merge equal neighbours, drop runs shorter than ``min_frames`` (all kept if all are
     short), merge again."""
 
@@ -179,6 +179,7 @@ def _smooth(runs: list[StateRun], min_frames: int, noop_frames: int) -> list[Sta
     runs = merge(runs)
     runs = merge([r for r in runs if r.end - r.start >= min_frames] or runs)
     runs = merge([_unhold(runs, i, noop_frames) for i in range(len(runs))])
+    runs = merge([_settle(runs, i, settle_frames) for i in range(len(runs))])
     return _one_holder(merge([_rehold(runs, i, noop_frames) for i in range(len(runs))]))
 
 
@@ -237,6 +238,25 @@ def _rehold(runs: list[StateRun], i: int, noop_frames: int) -> StateRun:
     before, after = runs[i - 1], runs[i + 1]
     if before.relation == after.relation == "held" and before.value == after.value:
         return StateRun(r.entity, "held", before.value, r.start, r.end)
+    return r
+
+
+def _settle(runs: list[StateRun], i: int, settle_frames: int) -> StateRun:
+    """A short ``at`` run right after a put, followed by an ``at`` run on another place with
+    nobody holding the object between, is the object settling: it was put on the second
+    place (a noodle put into the microwave on the counter is first placed "on the counter").
+
+    >>> rs = [StateRun(0, "held", "a", 0, 50), StateRun(0, "at", "counter", 50, 90), StateRun(0, "at", "oven", 90, 200)]
+    >>> _settle(rs, 1, 60)
+    StateRun(entity=0, relation='at', value='oven', start=50, end=90)
+    """
+    r = runs[i]
+    if (r.relation != "at" or settle_frames <= 0 or r.end - r.start >= settle_frames
+            or not 0 < i < len(runs) - 1):
+        return r
+    before, after = runs[i - 1], runs[i + 1]
+    if before.relation == "held" and after.relation == "at" and after.value != r.value:
+        return StateRun(r.entity, "at", after.value, r.start, r.end)
     return r
 
 
@@ -309,7 +329,8 @@ def _present_holders(parsed: ParsedScene, runs: list[StateRun]) -> list[StateRun
     return out
 
 
-def _object_events(parsed: ParsedScene, min_frames: int, noop_frames: int, present_holders: bool = False
+def _object_events(parsed: ParsedScene, min_frames: int, noop_frames: int, present_holders: bool = False,
+                   settle_frames: int = 0
                    ) -> tuple[list[Term], list[tuple[int, Term, float]], dict[str, dict[str, str]]]:
     names = tuple(parsed.objects)
     init: list[Term] = []
@@ -322,7 +343,7 @@ def _object_events(parsed: ParsedScene, min_frames: int, noop_frames: int, prese
         by_obj.setdefault(r.entity, []).append(r)
     for ent, runs in by_obj.items():
         o = names[ent]
-        runs = _smooth(sorted(runs, key=lambda r: r.start), min_frames, noop_frames)
+        runs = _smooth(sorted(runs, key=lambda r: r.start), min_frames, noop_frames, settle_frames)
         if not runs:
             continue
         if present_holders:
@@ -358,7 +379,7 @@ def _nearest_actor(parsed: ParsedScene, place: str, frame: int) -> str | None:
 
 
 def extract_events(parsed: ParsedScene, min_frames: int = 10, noop_frames: int = 0,
-                   present_holders: bool = False) -> Extraction:
+                   present_holders: bool = False, settle_frames: int = 0) -> Extraction:
     """The scenario of a parsed scene: one step per event, in frame order.
 
     Object state runs and room runs shorter than ``min_frames`` are treated as tracking
@@ -367,9 +388,11 @@ def extract_events(parsed: ParsedScene, min_frames: int = 10, noop_frames: int =
     dropped too (a take and put back that moved nothing). State readings are voted on the
     smoothed runs (:func:`_state_events`). ``present_holders``: a put by a holder who is not
     in the place's room is given to someone who is (:func:`_present_holders`).
+    ``settle_frames``: an ``at`` run shorter than that right after a put and before an
+    ``at`` run on another place was a put on that place (:func:`_settle`).
     """
     a_init, a_events = _agent_events(parsed, min_frames)
-    o_init, o_events, perceived = _object_events(parsed, min_frames, noop_frames, present_holders)
+    o_init, o_events, perceived = _object_events(parsed, min_frames, noop_frames, present_holders, settle_frames)
     states = {**{o: kv for o, kv in perceived.items() if kv}, **parsed.states}
     placed = {str(t.args[0]) for t in o_init}
     s_events = [(f, Term("set", (a, o, k, v)), 1.0) for f, a, o, k, v in parsed.sets if o in placed]

@@ -39,6 +39,8 @@ SNAP_PX = 12.0
 MATCH_IOU = 0.3  # a query box and a detection of the same thing
 WINDOW = 10  # frames either side of t_o searched for the query object's detection
 NEAR_IOU = 0.5  # ... with this IoU
+#: Frames either side of ``t_h`` searched for the query person's detection (0: ``t_h`` only).
+AGENT_WINDOW = 10
 #: Step 2 fallback: without a belief about the located entity, ask about its predecessors.
 PREDECESSORS = True
 #: A predecessor's track ends at most this many frames after its successor's birth.
@@ -156,12 +158,17 @@ class BoxQA:
         return self.parse.names[ent[i]] if d[i] < GATE_PX else None
 
     def locate_agent(self, view: int, frame: int, box) -> str | None:  # type: ignore[no-untyped-def]
-        """The entity of the matching person detection, else the joint agent in the view's
-        room whose hip point (``HIP_Z`` above its floor position) projects nearest the box
-        centre (robust to boxes clipped by the image)."""
-        e = self._by_detection(self.poses, 1, view, frame, box)
-        if e is not None and e < len(self.parse.agent_names) and self.parse.agent_names[e]:
-            return self.parse.agent_names[e]
+        """The entity most often given the matching person detection (IoU > ``MATCH_IOU`` at
+        ``frame``, counted twice; > ``NEAR_IOU`` up to ``AGENT_WINDOW`` frames away), else the
+        joint agent in the view's room whose hip point (``HIP_Z`` above its floor position)
+        projects nearest the box centre (robust to boxes clipped by the image)."""
+        votes: dict[str, int] = {}
+        for dt in range(-AGENT_WINDOW, AGENT_WINDOW + 1):  # as for objects (locate_object)
+            e = self._by_detection(self.poses, 1, view, frame + dt, box, MATCH_IOU if dt == 0 else NEAR_IOU)
+            if e is not None and e < len(self.parse.agent_names) and self.parse.agent_names[e]:
+                votes[self.parse.agent_names[e]] = votes.get(self.parse.agent_names[e], 0) + (2 if dt == 0 else 1)
+        if votes:
+            return max(sorted(votes), key=lambda n: votes[n])
         ag, pos = self.parse.agents_at(frame)
         keep = np.array([bool(self.parse.agent_names[a]) for a in ag], dtype=bool)
         ag, pos = ag[keep], pos[keep].copy()

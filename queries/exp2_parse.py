@@ -40,6 +40,9 @@ PELVIS = 18
 #: (0.94, 0.56); a real take and put back on one place lasts longer (emptying a milk box
 #: holds it for 45+ frames).
 NOOP_FRAMES = 30
+#: A put followed within this many frames by a "move" to another place that nobody held it
+#: for was a put on that place (kb.events._settle; 0: off).
+SETTLE_FRAMES = 60
 #: Re-identify people by appearance before extracting events (see queries/exp2_reid.py).
 REID = True
 #: End held runs where the holder's wrists leave the object (queries/exp2_hands.py).
@@ -193,6 +196,17 @@ def _agent_rooms(scene, res, n_ag: int, gap: int = 45) -> np.ndarray:  # type: i
     return room
 
 
+def _corrected_runs(scene, res, regions: list[Place]) -> list[StateRun]:  # type: ignore[no-untyped-def]
+    """The fusion's state runs with the unseen put-downs (queries/exp2_unseen.py) and the
+    wrists' releases (queries/exp2_hands.py) applied."""
+    runs = unseen_holds(unseen_puts(state_runs(res, regions, scene.n_frames - 1), res, regions), res, regions)
+    if HANDS:
+        from queries.exp2_hands import hand_releases
+
+        runs = hand_releases(runs, res, scene, regions, _nearest_place)
+    return unseen_origins(runs, res, regions)
+
+
 def parse_from_fusion(scene, config: FusionConfig | None = None, reid: bool = REID) -> Parse:  # type: ignore[no-untyped-def]
     """The system: fuse the scene's detections, extract held-by runs and events.
 
@@ -210,25 +224,20 @@ def parse_from_fusion(scene, config: FusionConfig | None = None, reid: bool = RE
 
         res = reidentify_agents(res, scene.poses, scene.n_frames)
     n_ent = int(res.entity.max()) + 1 if len(res.entity) else 0
+    regions, specs = places_of(scene.world)
     if SWITCHES:
         from queries.exp2_swaps import undo_switches
 
         looks = _vote(scene, res.assigned, n_ent)
-        res = undo_switches(res, places_of(scene.world)[0], scene.n_frames - 1,
+        res = undo_switches(res, lambda r: _corrected_runs(scene, r, regions), scene.n_frames - 1,
                             lambda x, y: x in looks and looks[x] == looks.get(y))
     votes = _vote(scene, res.assigned, n_ent)
     names = tuple(f"o{e}" if e in votes else "" for e in range(n_ent))
     n_ag = int(res.agent.max()) + 1 if len(res.agent) else 0
     confirmed_a = set(res.assigned[res.assigned[:, 2] == 1, 4].tolist())
     agent_names = tuple(f"agent{j}" if j in confirmed_a else "" for j in range(n_ag))
-    regions, specs = places_of(scene.world)
     keep = np.array([bool(names[e]) for e in res.entity], dtype=bool)
-    runs = unseen_holds(unseen_puts(state_runs(res, regions, scene.n_frames - 1), res, regions), res, regions)
-    if HANDS:
-        from queries.exp2_hands import hand_releases
-
-        runs = hand_releases(runs, res, scene, regions, _nearest_place)
-    runs = unseen_origins(runs, res, regions)
+    runs = _corrected_runs(scene, res, regions)
     runs = [r for r in runs if names[r.entity]]
     runs = [r for r in runs if r.relation == "at" or agent_names[int(r.value[5:])]]
     holder = _holders_from_runs(res.entity, res.frame, res.holder, runs)
@@ -247,6 +256,7 @@ def parse_from_fusion(scene, config: FusionConfig | None = None, reid: bool = RE
         frame=res.frame[keep], entity=res.entity[keep], position=res.position[keep], holder=holder[keep],
         agent_frame=res.agent_frame, agent=res.agent, agent_position=res.agent_position,
         names=names, agent_names=agent_names, attrs={n: votes[int(n[1:])] for n in obj_names},
-        extraction=extract_events(parsed, noop_frames=NOOP_FRAMES, present_holders=PRESENT_HOLDERS),
+        extraction=extract_events(parsed, noop_frames=NOOP_FRAMES, present_holders=PRESENT_HOLDERS,
+                                  settle_frames=SETTLE_FRAMES),
         source="fusion", assigned=res.assigned,
     )  # fmt: skip

@@ -29,7 +29,6 @@ from dataclasses import replace
 
 import numpy as np
 
-from kb.fusion import Place, state_runs
 from kb.fusion.states import UNKNOWN, StateRun
 
 log = logging.getLogger(__name__)
@@ -118,12 +117,14 @@ def _exchange(res, x: int, y: int, t: int, end: int):  # type: ignore[no-untyped
                    holder=res.holder[order], assigned=asg)
 
 
-def undo_switches(res, regions: list[Place], horizon: int, alike, limit: int = 10):  # type: ignore[no-untyped-def]
+def undo_switches(res, runs_of, horizon: int, alike, limit: int = 20):  # type: ignore[no-untyped-def]
     """``res`` with up to ``limit`` carried / resting look-alike switches undone, earliest
-    first (each found on the runs after the previous one is undone)."""
+    first, each found on ``runs_of(res)`` (the state runs, e.g. with unseen put-downs
+    corrected: the fusion rests an object put into a basket on the nearest table, which
+    made a switch look like a swap) after the previous one is undone."""
     for _ in range(limit):
         by: dict[int, list[StateRun]] = {}
-        for r in state_runs(res, regions, horizon):
+        for r in runs_of(res):
             by.setdefault(r.entity, []).append(r)
         hit = find_switch({e: _clean(rs) for e, rs in by.items()}, alike, horizon)
         if hit is None:

@@ -29,7 +29,7 @@ __all__ = ["unseen_holds", "unseen_origins", "unseen_puts"]
 #: last held (its mean position over the last ``HAND_FRAMES`` held frames), if that place is
 #: within ``PUT_REACH`` metres (horizontal distance to its region); the fusion's own resting
 #: position of an unseen object is a guess (docs/experiment2.md).
-UNSEEN_FRAMES = 60
+UNSEEN_FRAMES = 35  # 60 until 2026-12-13 (dev seeds 1/2/3 multi-view 0.900/0.885/0.935 -> 0.900/0.900/0.940)
 #: ... and so do the ``at`` runs that follow it starting within ``UNSEEN_FRAMES`` (the
 #: fusion often has a frame "unknown" before resting the unseen object on a surface).
 FOLLOW_AT = True

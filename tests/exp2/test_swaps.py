@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from kb.events import ParsedScene, extract_events
-from kb.fusion import Place
+from kb.fusion import Place, state_runs
 from kb.fusion.joint import FusionResult
 from kb.fusion.states import StateRun
 from kb.model import PlaceSpec
@@ -48,7 +48,7 @@ def _holder_of(res: FusionResult, e: int) -> list[int]:
 
 
 def test_switch_between_carried_and_resting_lookalike_is_undone() -> None:
-    res = undo_switches(_switched(), [SHELF], 299, lambda x, y: True)
+    res = undo_switches(_switched(), lambda r: state_runs(r, [SHELF], 299), 299, lambda x, y: True)
     # entity 0 rests until the real take at 160 (the fusion's 10 frames between the switched
     # take and put stay as they were: a held run that short is no event, see kb.events);
     # entity 1 is held throughout
@@ -61,7 +61,7 @@ def test_switch_between_carried_and_resting_lookalike_is_undone() -> None:
 
 
 def test_switch_left_alone_for_objects_that_look_different() -> None:
-    res = undo_switches(_switched(), [SHELF], 299, lambda x, y: False)
+    res = undo_switches(_switched(), lambda r: state_runs(r, [SHELF], 299), 299, lambda x, y: False)
     assert _holder_of(res, 0) == _holder_of(_switched(), 0)
 
 
@@ -69,7 +69,7 @@ def test_real_exchange_of_lookalikes_is_left_alone() -> None:
     # a swap: 1 taken from the table, exchanged for 0 on the shelf at 100, 0 put on the table
     res0 = _result({0: [(0, 100, ON_SHELF, 0), (100, 150, IN_HAND, 1), (150, 300, ON_TABLE, 0)],
                     1: [(0, 40, ON_TABLE, 0), (40, 100, IN_HAND, 1), (100, 300, ON_SHELF, 0)]}, 300)
-    res = undo_switches(res0, [SHELF, TABLE], 299, lambda x, y: True)
+    res = undo_switches(res0, lambda r: state_runs(r, [SHELF, TABLE], 299), 299, lambda x, y: True)
     assert _holder_of(res, 0) == _holder_of(res0, 0)
     assert _holder_of(res, 1) == _holder_of(res0, 1)
 
@@ -82,7 +82,7 @@ def test_switch_without_retake_is_undone_to_the_end() -> None:
     other = Place("counter", 4.5, 4.5, 5.5, 5.5, 0.75)
     res0 = _result({0: [(0, 100, ON_SHELF, 0), (100, 150, IN_HAND, 1), (150, 300, far, 0)],
                     1: [(0, 40, ON_TABLE, 0), (40, 103, IN_HAND, 1), (103, 300, ON_SHELF, 0)]}, 300)
-    res = undo_switches(res0, [SHELF, TABLE, other], 299, lambda x, y: True)
+    res = undo_switches(res0, lambda r: state_runs(r, [SHELF, TABLE, other], 299), 299, lambda x, y: True)
     assert _holder_of(res, 0) == [0] * 100 + [1] * 3 + [0] * 197  # on the shelf (3 frames of flicker)
     assert _holder_of(res, 1) == [0] * 40 + [1] * 110 + [0] * 150  # carried to the counter
     pos1 = res.position[res.entity == 1]
