@@ -37,7 +37,15 @@ import numpy as np
 
 log = logging.getLogger(__name__)
 
-__all__ = ["CARRY_WRIST", "CUP_TO_PERSON", "behind_torso", "held_snap", "triangulate", "wrist_box", "wrist_point"]
+__all__ = [
+    "CARRY_WRIST",
+    "CUP_TO_PERSON",
+    "behind_torso",
+    "held_snap",
+    "triangulate",
+    "wrist_box",
+    "wrist_point",
+]
 
 #: COCO-17 index of the carrying wrist (right): the true box of a held, visible cup is centred on
 #: it (training scene 1003, all four views).
@@ -77,7 +85,9 @@ def behind_torso(kp: np.ndarray, box: np.ndarray) -> bool:
     neck = (kp[L_SHOULDER, :2] + kp[R_SHOULDER, :2]) / 2
     axis = (kp[L_HIP, :2] + kp[R_HIP, :2]) / 2 - neck
     wrist = kp[CARRY_WRIST, :2]
-    along = float(np.clip(np.dot(wrist - neck, axis) / max(float(np.dot(axis, axis)), 1e-9), 0.0, 1.0))
+    along = float(
+        np.clip(np.dot(wrist - neck, axis) / max(float(np.dot(axis, axis)), 1e-9), 0.0, 1.0)
+    )
     return float(np.linalg.norm(wrist - (neck + along * axis))) / height < TORSO_HALF
 
 
@@ -99,7 +109,9 @@ def _line(ix, agent: int, view: int, t_q: int, lo: int, hi: int) -> tuple[np.nda
     than three seen keypoints), or ``(None, inf)``.
     """
     dt_all = ix.a_frame - t_q
-    near = np.flatnonzero((ix.a_view == view) & (ix.a_ent == agent) & (dt_all >= lo) & (dt_all <= hi))
+    near = np.flatnonzero(
+        (ix.a_view == view) & (ix.a_ent == agent) & (dt_all >= lo) & (dt_all <= hi)
+    )
     kp = np.asarray(ix.poses[view].keypoints[ix.a_row[near], CARRY_WRIST], np.float64)
     seen = kp[:, 2] > SEEN
     dt = dt_all[near][seen].astype(np.float64)
@@ -117,7 +129,10 @@ def wrist_point(ix, agent: int, view: int, t_q: int, row: int) -> np.ndarray:  #
     ``row`` is the agent's pose row in that view at ``t_q`` (its keypoint is the fallback).
     """
     point, rms = _line(ix, agent, view, t_q, -WRIST_WINDOW, WRIST_WINDOW)
-    sides = [_line(ix, agent, view, t_q, -WRIST_SIDE, 0), _line(ix, agent, view, t_q, 0, WRIST_SIDE)]
+    sides = [
+        _line(ix, agent, view, t_q, -WRIST_SIDE, 0),
+        _line(ix, agent, view, t_q, 0, WRIST_SIDE),
+    ]
     side_point, side_rms = min(sides, key=lambda s: s[1])
     if side_point is not None and (point is None or rms > JUMP_FACTOR * side_rms):
         point = side_point
@@ -148,7 +163,8 @@ def triangulate(P: np.ndarray, uv: np.ndarray) -> np.ndarray:
     """(3,) world point (metres) seen at pixels ``uv`` (N, 2) by cameras ``P`` (N, 3, 4); N >= 2 (DLT)."""
     rows = np.concatenate([uv[:, :1] * P[:, 2] - P[:, 0], uv[:, 1:] * P[:, 2] - P[:, 1]])
     _, _, vt = np.linalg.svd(rows)
-    return vt[-1, :3] / vt[-1, 3]
+    point: np.ndarray = vt[-1, :3] / vt[-1, 3]
+    return point
 
 
 def _across_views(ix, agent: int, view: int, t_q: int, own: np.ndarray) -> np.ndarray:  # type: ignore[no-untyped-def]
@@ -184,7 +200,9 @@ def wrist_box(ix, agent: int, t_q: int, entity: int) -> tuple[int, np.ndarray] |
     j = int(max(here.tolist(), key=lambda i: _view_rank(ix, i)))
     view = int(ix.a_view[j])
     wrist = _across_views(ix, agent, view, t_q, wrist_point(ix, agent, view, t_q, int(ix.a_row[j])))
-    near = np.flatnonzero((ix.a_view == view) & (ix.a_ent == agent) & (np.abs(ix.a_frame - t_q) <= WRIST_WINDOW))
+    near = np.flatnonzero(
+        (ix.a_view == view) & (ix.a_ent == agent) & (np.abs(ix.a_frame - t_q) <= WRIST_WINDOW)
+    )
     person_h = float(np.median(np.asarray(ix.poses[view].box[ix.a_row[near], 3], np.float64)))
     w, h = _cup_size(ix, entity, view, t_q, person_h)
     return view, _clip(np.array([wrist[0] - w / 2, wrist[1] - h / 2, w, h]), ix.rig.size[view])

@@ -7,7 +7,15 @@ from types import SimpleNamespace
 import numpy as np
 
 from queries import exp1_held
-from queries.exp1_held import CARRY_WRIST, L_HIP, L_SHOULDER, R_HIP, R_SHOULDER, behind_torso, wrist_point
+from queries.exp1_held import (
+    CARRY_WRIST,
+    L_HIP,
+    L_SHOULDER,
+    R_HIP,
+    R_SHOULDER,
+    behind_torso,
+    wrist_point,
+)
 
 BOX = np.array([100.0, 100.0, 60.0, 170.0])  # person box x, y, w, h (px)
 
@@ -16,9 +24,14 @@ def _pose(back_to_view: bool, wrist: tuple[float, float]) -> np.ndarray:
     """(17, 3) keypoints of an upright person in BOX, seen from the front or from behind."""
     kp = np.zeros((17, 3))
     kp[:, 2] = 0.9
-    left, right = (110.0, 150.0) if back_to_view else (150.0, 110.0)  # image x of the left / right side
+    left, right = (
+        (110.0, 150.0) if back_to_view else (150.0, 110.0)
+    )  # image x of the left / right side
     kp[L_SHOULDER, :2], kp[R_SHOULDER, :2] = (left, 130.0), (right, 130.0)
-    kp[L_HIP, :2], kp[R_HIP, :2] = (left + 5, 190.0), (right - 5 if back_to_view else right + 5, 190.0)
+    kp[L_HIP, :2], kp[R_HIP, :2] = (
+        (left + 5, 190.0),
+        (right - 5 if back_to_view else right + 5, 190.0),
+    )
     kp[CARRY_WRIST, :2] = wrist
     return kp
 
