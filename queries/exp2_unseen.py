@@ -63,7 +63,7 @@ FLOOR_REACH = 0.55
 #: see), was taken out of it: it rested there from frame 0.
 FLOOR_Z = 0.1
 BIRTH_FLICKER = 10
-ORIGIN_REACH = 0.5  # metres from the mean of its first HAND_FRAMES held positions
+ORIGIN_REACH = 0.7  # metres from the mean of its first HAND_FRAMES held positions (0.5 until 2026-12-13: a cup first seen 11 frames after the grasp, 0.6 m from the basket)
 
 
 def unseen_puts(runs: list[StateRun], res, regions: list[Place]) -> list[StateRun]:  # type: ignore[no-untyped-def]
