@@ -24,9 +24,10 @@ COCO-17 keypoints. The object is in the carrying hand (:data:`CARRY_WRIST`).
   person box height at the median aspect of the entity's detections. The box is clipped to
   the image, like the ground truth's.
 
-When the holder is not detected at ``t_q``, :func:`held_snap` answers the detection nearest
-the object's fused (hand-height) position in any view within :data:`HELD_SNAP` box heights.
-Measured on the development sets (docs/experiment1.md, change 25).
+When the holder is not detected within ``+-WRIST_WINDOW`` frames of ``t_q``, :func:`held_snap`
+answers the detection nearest the object's fused (hand-height) position in any view within
+:data:`HELD_SNAP` box heights. Measured on the development sets (docs/experiment1.md, changes
+25-28).
 """
 
 from __future__ import annotations
@@ -176,6 +177,8 @@ def _across_views(ix, agent: int, view: int, t_q: int, own: np.ndarray) -> np.nd
     no other view sees the wrist.
     """
     here = np.flatnonzero((ix.a_frame == t_q) & (ix.a_ent == agent) & (ix.a_view != view))
+    if len(here) == 0:
+        return own
     uvs, cams = [own], [ix.rig.P[view]]
     for j in here.tolist():
         v, row = int(ix.a_view[j]), int(ix.a_row[j])
@@ -191,12 +194,15 @@ def _across_views(ix, agent: int, view: int, t_q: int, own: np.ndarray) -> np.nd
 def wrist_box(ix, agent: int, t_q: int, entity: int) -> tuple[int, np.ndarray] | None:  # type: ignore[no-untyped-def]
     """``(view, (4,) box px)`` of held, undetected ``entity`` on its holder ``agent``'s carrying wrist.
 
-    ``ix`` is :class:`queries.exp1._Index`. None when the fusion assigned the agent no person
-    detection at ``t_q``.
+    ``ix`` is :class:`queries.exp1._Index`. The agent's person detections at ``t_q``, or if it
+    has none there, at the frame within ``+-WRIST_WINDOW`` nearest to it (its wrist line still
+    covers ``t_q``); None when there is none.
     """
-    here = np.flatnonzero((ix.a_frame == t_q) & (ix.a_ent == agent))
-    if len(here) == 0:
+    near_t = np.flatnonzero((ix.a_ent == agent) & (np.abs(ix.a_frame - t_q) <= WRIST_WINDOW))
+    if len(near_t) == 0:
         return None
+    gap = np.abs(ix.a_frame[near_t] - t_q)
+    here = near_t[gap == gap.min()]
     j = int(max(here.tolist(), key=lambda i: _view_rank(ix, i)))
     view = int(ix.a_view[j])
     wrist = _across_views(ix, agent, view, t_q, wrist_point(ix, agent, view, t_q, int(ix.a_row[j])))

@@ -87,3 +87,20 @@ def test_triangulate_recovers_a_point_seen_by_two_cameras() -> None:
     point = np.array([0.7, 3.0, 1.1])
     uv = np.array([(c @ np.append(point, 1.0))[:2] / (c @ np.append(point, 1.0))[2] for c in cams])
     assert np.allclose(exp1_held.triangulate(np.array(cams), uv), point, atol=1e-9)
+
+
+def test_wrist_box_uses_the_holders_detections_next_to_an_undetected_frame() -> None:
+    t = np.arange(20, dtype=np.float64)
+    track = np.column_stack([200 + 2.0 * t, 150 - 1.0 * t])
+    ix = _index(track, np.full(20, 0.9))
+    keep = ix.a_frame != 10  # the holder is not detected at t_q = 10
+    for name in ("a_frame", "a_view", "a_ent", "a_row"):
+        setattr(ix, name, getattr(ix, name)[keep])
+    ix.rig = SimpleNamespace(size=np.array([[640.0, 480.0]]))
+    ix.entity, ix.view, ix.frame = np.zeros(1, np.int64), np.zeros(1, np.int64), np.array([3])
+    ix.box = np.array([[0.0, 0.0, 9.0, 12.0]])  # the entity's own detection, 7 frames earlier
+    view, box = exp1_held.wrist_box(ix, 0, 10, 0)
+    assert view == 0
+    assert np.allclose(box[:2] + box[2:] / 2, (220.0, 140.0), atol=1e-6)
+    assert np.allclose(box[2:], (9.0, 12.0))
+    assert exp1_held.wrist_box(ix, 0, 40, 0) is None  # no detection of the holder within +-2 frames
