@@ -18,20 +18,19 @@ projecting their world positions through the view's calibration.
 from __future__ import annotations
 
 import logging
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
 from kb.fusion.regions import region_distance
-from kb.model import Event, Term
 from queries.engine import KB
+from queries.exp2_helping import HelpingQueries
 from queries.exp2_parse import Parse
 
 log = logging.getLogger(__name__)
 
 __all__ = ["BoxAnswer", "BoxQA"]
 
-WRIST, ELBOW = 10, 8  # COCO-17 right wrist and elbow
 CUP_HEIGHT = 0.12  # metres, for boxes drawn from a projected position
 GATE_PX = 40.0  # locating a query box: farthest projected entity accepted, pixels
 HIP_Z = 0.9  # metres, height of the point matched to a person's box centre
@@ -56,6 +55,9 @@ TIME_SLACK = 60
 #: region) that has one is answered instead: both rest where the person thinks.
 SEEN_FIRST = True
 ON_PLACE = 0.1
+#: Step 3 without a free look-alike in the parse at ``t_q``: a detection with the object's
+#: attributes on the believed place (:meth:`BoxQA._detected_on`).
+DETECTED_ON = True
 
 
 @dataclass(frozen=True, slots=True)
@@ -88,7 +90,7 @@ def _bottom(box) -> np.ndarray:  # type: ignore[no-untyped-def]
     return np.array([x + w / 2.0, y + h], dtype=np.float64)
 
 
-class BoxQA:
+class BoxQA(HelpingQueries):
     """Box queries over one scene: its world (cameras, places), a parse, and its KB."""
 
     def __init__(self, world, parse: Parse, detections=(), poses=(), timeout: float = 120.0) -> None:  # type: ignore[no-untyped-def]
@@ -203,7 +205,8 @@ class BoxQA:
         like = np.array([self.parse.attrs[self.parse.names[e]] == attrs for e in ent], dtype=bool)
         like &= holder == 0
         if not like.any():
-            return -1, None, None
+            found = self._detected_on(attrs, place, frame) if DETECTED_ON else None
+            return (*found, None) if found else (-1, None, None)
         reg = self.regions[place]
         centre = np.array([(reg.region[0] + reg.region[2]) / 2, (reg.region[1] + reg.region[3]) / 2, reg.z])
         d = np.where(like, np.linalg.norm(pos - centre, axis=1), np.inf)
@@ -219,6 +222,34 @@ class BoxQA:
                     i, own = j, seen
                     break
         return (*(own or self._draw(pos[i], frame, self.parse.names[ent[i]])), self.parse.names[ent[i]])
+
+    def _detected_on(self, attrs: dict[str, str], place: str, frame: int) -> tuple[int, tuple] | None:
+        """(view, box) of a detection at ``frame`` whose arg-max attributes are ``attrs`` and
+        whose bottom centre, back-projected to the place's height, is on ``place`` (within
+        ``ON_PLACE`` m of its region), nearest the region's centre; None if none. For when
+        the parse has no free look-alike there (its entity held or not live)."""
+        from queries.exp2_parse import CLASSES
+
+        reg = self.regions[place]
+        centre = np.array([(reg.region[0] + reg.region[2]) / 2, (reg.region[1] + reg.region[3]) / 2])
+        best = None
+        for view, table in enumerate(self.detections):
+            a, b = np.searchsorted(table.frame, [frame, frame + 1])
+            if a == b or self.world.camera_rooms[view] != reg.room:
+                continue
+            cols = {"colour": table.colour[a:b], "material": table.material[a:b],
+                    "kind": np.eye(len(CLASSES["kind"]))[table.label[a:b]]}
+            ok = np.ones(b - a, dtype=bool)
+            for key, value in attrs.items():
+                ok &= np.array([CLASSES[key][int(i)] == value for i in cols[key].argmax(axis=1)], dtype=bool)
+            boxes = table.box[a:b].astype(np.float64)
+            xy = self.world.cameras[view].backproject_to_plane(boxes[:, :2] + boxes[:, 2:] * [0.5, 1.0], reg.z)[:, :2]
+            near = region_distance(xy, np.array([reg.region], dtype=np.float64))[:, 0]
+            for i in np.flatnonzero(ok & (near <= ON_PLACE)).tolist():
+                d = float(np.linalg.norm(xy[i] - centre))
+                if best is None or d < best[0]:
+                    best = (d, view, tuple(float(v) for v in boxes[i]))
+        return None if best is None else (best[1], best[2])
 
     def _own_box(self, entity: int, frame: int) -> tuple[int, tuple] | None:
         """(view, box) of the detection the fusion assigned to ``entity`` at ``frame`` (the
@@ -371,60 +402,3 @@ class BoxQA:
     def single_view(self, queries: list[tuple], view: int = 0) -> list[BoxAnswer]:
         """Answer ``(t_o, b_o, b_h, t_q)`` queries in one view (person's box at ``t_q``)."""
         return self.multi_view([(view, t_o, b_o, view, t_q, b_h, t_q) for t_o, b_o, b_h, t_q in queries])
-
-    @staticmethod
-    def _pose_of(poses, frame: int, box) -> int | None:  # type: ignore[no-untyped-def]
-        """Row of the person detection matching ``box`` (IoU > ``MATCH_IOU``) at ``frame``,
-        else at the nearest frame up to ``WINDOW`` away (a missed detection); None if none."""
-        from queries.exp2 import iou
-
-        for dt in sorted(range(-WINDOW, WINDOW + 1), key=abs):
-            sel = np.flatnonzero(poses.frame == frame + dt)
-            if len(sel) == 0:
-                continue
-            scores = [iou(box, tuple(float(v) for v in poses.box[i])) for i in sel]
-            k = int(np.argmax(scores))
-            if scores[k] > MATCH_IOU:
-                return int(sel[k])
-        return None
-
-    def reach_target(self, view: int, frame: int, box, poses, agent: str | None = None) -> str | None:  # type: ignore[no-untyped-def]
-        """The object nearest the person's right hand pushed along the forearm (pixels):
-        a free object or one ``agent`` already holds (the grasp may be seen early)."""
-        i = self._pose_of(poses, frame, box)
-        if i is None:
-            return None
-        kp = poses.keypoints[i].astype(np.float64)
-        hand = kp[WRIST, :2] + 0.5 * (kp[WRIST, :2] - kp[ELBOW, :2])
-        ent, pos, holder = self.parse.objects_at(frame)
-        if len(ent) == 0:
-            return None
-        uv, ok = self._project(view, pos)
-        mine = self.parse.agent_names.index(agent) + 1 if agent in self.parse.agent_names else 0
-        d = np.where(ok & ((holder == 0) | (holder == mine)), np.linalg.norm(uv - hand, axis=1), np.inf)
-        j = int(d.argmin())
-        return self.parse.names[ent[j]] if np.isfinite(d[j]) else None
-
-    def helping(self, b_h, t_q: int, poses, view: int = 0) -> BoxAnswer:  # type: ignore[no-untyped-def]
-        """Which object to give the person at ``b_h`` at ``t_q``: ``should_give`` after a reach."""
-        agent = self.locate_agent(view, t_q, b_h)
-        target = self.reach_target(view, t_q, b_h, poses, agent)
-        if not (agent and target):
-            return BoxAnswer(-1, None, None, target, agent, f"step 1: agent {agent}, target {target}")
-        ex = self.parse.extraction
-        step = ex.step_at(t_q)
-        events = [e if e.time < step else replace(e, time=e.time + 1) for e in ex.scenario.events]
-        events.append(Event(step, Term("reach", (agent, target)), f"frame {t_q}"))
-        scen = replace(ex.scenario, events=tuple(sorted(events, key=lambda e: e.time)))
-        answers = KB.from_scenario(scen, timeout=self.kb.timeout).ask(f"should_give({agent}, O) @ {step + 1}",
-                                                                       explain=False)
-        if not answers:
-            return BoxAnswer(-1, None, None, target, agent, f"{agent} reaches {target}; no should_give")
-        give = sorted(a.bindings["O"] for a in answers)[0]
-        ent, pos, _ = self.parse.objects_at(t_q)
-        names = [self.parse.names[e] for e in ent]
-        if give not in names:
-            return BoxAnswer(-1, None, None, give, agent, f"give {give}: not live at {t_q}")
-        i = names.index(give)
-        view_a, box = self._own_box(int(ent[i]), t_q) or self._draw(pos[i], t_q, give)
-        return BoxAnswer(view_a, box, None, give, agent, f"{agent} reaches {target}; give {give}")

@@ -181,3 +181,20 @@ def test_a_drawn_box_has_the_size_of_the_object_kind() -> None:
         j = w.object_index(name)
         _, box = qa._draw(scene.timeline.obj_pos[100, j].astype(float), 100, name)
         assert iou(box, tuple(float(v) for v in scene.truths[0].obj_box[100, j])) > 0.5, name
+
+
+def test_detected_on_finds_a_lookalike_detection_on_the_place() -> None:
+    """Step 3 without a free look-alike in the parse: a detection with the object's attributes
+    on the believed place (fig3: identical red cups on table1 at frame 300)."""
+    scene = build_scene("fig3_twin_cups", seed=0, views=1)
+    qa = BoxQA(scene.world, parse_from_truth(scene), scene.objects)
+    w, vt, f = scene.world, scene.truths[0], 300
+    c01 = w.objects[w.object_index("c01")]
+    on_table = [o for o in range(len(w.objects)) if scene.timeline.place_of[f, o] == w.place_index("table1")
+                and w.objects[o].appearance == c01.appearance]
+    assert on_table
+    view, box = qa._detected_on({"colour": "red", "material": c01.attr("material"), "kind": "cup"}, "table1", f)
+    assert view == 0
+    assert max(iou(box, tuple(vt.obj_box[f, o])) for o in on_table) > 0.5
+    # no detection of that look on a place without such a cup
+    assert qa._detected_on({"colour": "red", "material": c01.attr("material"), "kind": "cup"}, "box1", f) is None
