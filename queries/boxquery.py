@@ -38,6 +38,8 @@ SNAP_PX = 12.0
 MATCH_IOU = 0.3  # a query box and a detection of the same thing
 WINDOW = 10  # frames either side of t_o searched for the query object's detection
 NEAR_IOU = 0.5  # ... with this IoU
+#: ... and, when neither that nor a projection matched, any IoU over this (0: off).
+LOOSE_IOU = 0.15
 #: Frames either side of ``t_h`` searched for the query person's detection (0: ``t_h`` only).
 AGENT_WINDOW = 10
 #: Step 2 fallback: without a belief about the located entity, ask about its predecessors.
@@ -142,7 +144,8 @@ class BoxQA(HelpingQueries):
     def locate_object(self, view: int, frame: int, box) -> str | None:  # type: ignore[no-untyped-def]
         """The entity most often given the matching detection (IoU > ``MATCH_IOU`` at
         ``frame``, counted twice; > ``NEAR_IOU`` up to ``WINDOW`` frames away), else the joint
-        object whose projection is nearest the box's bottom centre."""
+        object whose projection is nearest the box's bottom centre (within ``GATE_PX``), else
+        :meth:`_loose_match`."""
         votes: dict[str, int] = {}
         for dt in range(-WINDOW, WINDOW + 1):
             # robust to a missed or misassigned detection at t_o: the box a few frames away
@@ -152,12 +155,24 @@ class BoxQA(HelpingQueries):
         if votes:
             return max(sorted(votes), key=lambda n: votes[n])
         ent, pos, _ = self.parse.objects_at(frame)
-        if len(ent) == 0:
-            return None
-        uv, ok = self._project(view, pos)
-        d = np.where(ok, np.linalg.norm(uv - _bottom(box), axis=1), np.inf)
-        i = int(d.argmin())
-        return self.parse.names[ent[i]] if d[i] < GATE_PX else None
+        if len(ent):
+            uv, ok = self._project(view, pos)
+            d = np.where(ok, np.linalg.norm(uv - _bottom(box), axis=1), np.inf)
+            i = int(d.argmin())
+            if d[i] < GATE_PX:
+                return self.parse.names[ent[i]]
+        return self._loose_match(view, frame, box) if LOOSE_IOU else None
+
+    def _loose_match(self, view: int, frame: int, box) -> str | None:  # type: ignore[no-untyped-def]
+        """Last resort of :meth:`locate_object`: the entity most often given a detection of IoU >
+        ``LOOSE_IOU`` with the box in the ``WINDOW`` frames either side (an object carried in a
+        hand moves between frames and the detection at ``t_o`` may be missed)."""
+        votes: dict[str, int] = {}
+        for dt in range(-WINDOW, WINDOW + 1):
+            e = self._by_detection(self.detections, 0, view, frame + dt, box, LOOSE_IOU)
+            if e is not None and e < len(self.parse.names) and self.parse.names[e]:
+                votes[self.parse.names[e]] = votes.get(self.parse.names[e], 0) + 1
+        return max(sorted(votes), key=lambda n: votes[n]) if votes else None
 
     def locate_agent(self, view: int, frame: int, box) -> str | None:  # type: ignore[no-untyped-def]
         """The entity most often given the matching person detection (IoU > ``MATCH_IOU`` at
