@@ -112,9 +112,9 @@ def _total(w: EnergyWeights, terms: tuple, shape: tuple[int, ...]) -> np.ndarray
 def agent_cost(x: CostInputs, cfg: FusionConfig):  # type: ignore[no-untyped-def]
     """Agents: E_{L_h} + E_A + E_S + E_D.
 
-    Returns (cost (N, M), world (M, 3), new price (M,), tolerance (M,) metres): a pair
-    farther apart than the tolerance, the larger of ``agent_gate`` and ``gate_box`` box
-    heights of back-projection at that proposal, is forbidden.
+    Returns (cost (N, M), world (M, 3), new price (M,), tolerance (M,) metres, E_A (N, M) or
+    None without features): a pair farther apart than the tolerance, the larger of
+    ``agent_gate`` and ``gate_box`` box heights of back-projection at that proposal, is forbidden.
     """
     b = x.batch
     p = x.proposal_terms(cfg, 1)
@@ -124,10 +124,11 @@ def agent_cost(x: CostInputs, cfg: FusionConfig):  # type: ignore[no-untyped-def
     motion = dist > cfg.tau
     slack = cfg.max_speed * x.missing  # _beyond_reach: the disc an unseen agent could have walked
     spatial = np.maximum(_finite(dist) - slack[:, None], 0.0)
-    terms = (motion, None, _appearance(x.feat, b.feature, n), spatial, None, e_d, None)
+    appearance = _appearance(x.feat, b.feature, n)
+    terms = (motion, None, appearance, spatial, None, e_d, None)
     cost = _total(cfg.weights, terms, (n, m))
     cost[spatial > tolerance[None, :]] = np.inf
-    return cost, world, p.new, tolerance
+    return cost, world, p.new, tolerance, appearance
 
 
 def ray_points(c: np.ndarray, d: np.ndarray, e: np.ndarray, z_lo: np.ndarray, z_hi: np.ndarray) -> np.ndarray:

@@ -230,9 +230,11 @@ class JointFusion(HeldByRules, DuplicateRules):
         inputs = CostInputs(self.rig, batch, ents.pos, ents.feat, ents.attr, ents.holder,
                             kappa_prev, self.agents.pos, ents.missing, self.agents.alive, terms)  # fmt: skip
         if kind:
-            cost, world, new, tolerance = agent_cost(inputs, self.cfg)
+            cost, world, new, tolerance, e_a = agent_cost(inputs, self.cfg)
             state = world_held = oc = None
-            far = appearance_gate(ents.feat, batch.feature, self.cfg.agent_appearance_gate)
+            # E_A as computed for the cost: appearance_gate's mask without a second cdist
+            gate = self.cfg.agent_appearance_gate
+            far = None if e_a is None or gate <= 0 else e_a > gate
         else:
             oc = object_cost(inputs, self.cfg)
             cost, world, new, tolerance = oc.cost, oc.world_free, oc.new, oc.tolerance

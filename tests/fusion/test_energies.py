@@ -284,7 +284,7 @@ def test_costs_equal_the_term_by_term_computation(seed, sparse, monkeypatch):
                           fast.tolerance), ref, strict=True):  # fmt: skip
         assert got.shape == want.shape and got.dtype == want.dtype
         assert np.array_equal(got, want, equal_nan=True)
-    for got, want in zip(costs.agent_cost(x, cfg), _ref_agent_cost(x, cfg), strict=True):
+    for got, want in zip(costs.agent_cost(x, cfg)[:4], _ref_agent_cost(x, cfg), strict=True):
         assert got.shape == want.shape and np.array_equal(got, want, equal_nan=True)
 
 
