@@ -15,7 +15,11 @@ frame by frame. ``ROOT`` is a source tree (e.g. ``git archive`` of an older comm
 objects and agents. Used for the speed commits of 13 Dec (docs/performance.md, fusion section).
 """
 
-import glob, os, pickle, sys, time
+import glob
+import os
+import pickle
+import sys
+import time
 from pathlib import Path
 
 IN = Path(".")
@@ -121,8 +125,8 @@ def main():
         a_dir, b_dir = Path(sys.argv[2]), Path(sys.argv[3])
         bad = 0
         for p in sorted(b_dir.glob("*.pkl")):
-            a = pickle.load(open(a_dir / p.name, "rb"))
-            b = pickle.load(open(p, "rb"))
+            with open(a_dir / p.name, "rb") as fa, open(p, "rb") as fb:
+                a, b = pickle.load(fa), pickle.load(fb)
             diff = [k for k in a if k not in b or not equal(a[k], b[k])]
             bad += bool(diff)
             print(f"{p.stem}: {'IDENTICAL' if not diff else 'DIFF ' + ', '.join(diff)}")

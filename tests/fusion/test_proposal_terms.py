@@ -19,7 +19,8 @@ def _same(a: object, b: object) -> bool:
         return isinstance(b, tuple) and len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b, strict=True))
     if a is None or b is None:
         return a is b
-    assert isinstance(a, np.ndarray) and isinstance(b, np.ndarray)
+    assert isinstance(a, np.ndarray)
+    assert isinstance(b, np.ndarray)
     return a.dtype == b.dtype and a.shape == b.shape and bool(np.array_equal(a, b, equal_nan=True))
 
 
@@ -59,4 +60,5 @@ def test_rays_of_many_pixels_equal_all_views_product() -> None:
     view = np.sort(rng.integers(0, 16, 3000))
     many = rig.rays(uv, view)  # 48,000 products: view by view
     every = (uv @ rig._ray_uv + rig._ray_1)[view, np.arange(len(uv))]
-    assert many.dtype == every.dtype and np.array_equal(many, every)
+    assert many.dtype == every.dtype
+    assert np.array_equal(many, every)
