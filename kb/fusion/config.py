@@ -167,7 +167,8 @@ class FusionConfig:
     held_rows_held : bool
         When some views' pairs of an object are held ones and others free, the free rows are
         placed along their ray like the held ones (not on the surface the ray meets), so the
-        averaged position is a hand position.
+        averaged position is a hand position; only for an object already held before the frame
+        (an object at rest keeps its own surface rows when a look-alike's pair votes held).
     agent_step : float
         Farthest an agent's fused position moves per frame (metres; times one plus the
         frames it was unseen): a jittering box far from a camera moves its floor point by

@@ -24,19 +24,22 @@ log = logging.getLogger(__name__)
 __all__ = ["HeldByRules", "free_rows_of_held"]
 
 
-def free_rows_of_held(ent: np.ndarray, s_pair: np.ndarray, n: int) -> np.ndarray:
-    """Indices of the free pairs (``s_pair == 0``) whose entity another pair holds this frame.
+def free_rows_of_held(ent: np.ndarray, s_pair: np.ndarray, holder: np.ndarray) -> np.ndarray:
+    """Indices of the free pairs (``s_pair == 0``) whose entity, already held, another pair holds.
 
-    ``ent`` (P,) entity index of each matched pair, ``s_pair`` (P,) its state (0 free, k > 0
-    held by agent k), ``n`` the number of entities. Such a row (``held_rows_held``) is placed
-    along its ray like the held ones: averaging it with them as a free point on a surface put
-    a carried cup on a table behind it.
+    ``ent`` (P,) entity index of each matched pair, ``s_pair`` (P,) its state this frame (0 free,
+    k > 0 held by agent k), ``holder`` (N,) each entity's holder before this frame (0 none).
+    Such a row (``held_rows_held``) is placed along its ray like the held ones: averaging it
+    with them as a free point on a surface put a carried cup on a table behind it. An object
+    at rest keeps its own free rows: a look-alike's carried detection giving it one held pair
+    lifted its table detection to hand height, and it was taken at once (the demo's twin cups
+    swapped at h01's put).
     """
     if not np.count_nonzero(s_pair):  # no held pair
         return np.zeros(0, dtype=np.intp)
-    state_of = np.zeros(n, dtype=np.int64)
+    state_of = np.zeros(len(holder), dtype=np.int64)
     np.maximum.at(state_of, ent, s_pair)
-    return np.flatnonzero((s_pair == 0) & (state_of[ent] > 0))
+    return np.flatnonzero((s_pair == 0) & (state_of[ent] > 0) & (holder[ent] > 0))
 
 
 class HeldByRules:

@@ -280,8 +280,8 @@ class JointFusion(HeldByRules, DuplicateRules):
                 s_pair = self._at_rest(pairs[:, 0], s_pair, pos[: len(pairs)], world[pairs[:, 1]])
                 if len(hp):
                     pos[: len(pairs)] = np.where(s_pair[:, None] > 0, pos[: len(pairs)], world[pairs[:, 1]])
-            if self.cfg.held_rows_held:  # an object held by its other views' pairs is not on a surface here
-                mixed = free_rows_of_held(pairs[:, 0], s_pair, len(ents))
+            if self.cfg.held_rows_held:  # a held object held by its other views' pairs is not on a surface here
+                mixed = free_rows_of_held(pairs[:, 0], s_pair, ents.holder)
                 if len(mixed):
                     pos[mixed] = oc.held_points(pairs[mixed, 0], pairs[mixed, 1])
             self._states(pairs[:, 0], s_pair)

@@ -6,14 +6,10 @@ simulated scene: h00 put c00 on table1, h02 took it and put it on table2; h01 ne
 c00 (h01 put the look-alike c01 beside it).
 
 The first test asks the rule base over the simulator's true events (no perception), fast. The
-second runs the whole ``beliefkb demo`` (about 25 s): today the fusion swaps the two look-alike
-cups at h01's put, so the pipeline's "c00" is h01's cup until then and the explanation reads
-"h00 saw put(h01,c00,table1)". The cause is inside kb/fusion (free_rows_of_held moves a resting
-cup's own row off the table when a look-alike's detection gives it one held pair, then
-_off_surface takes it; traced in /work/notes/fusion-changes.md, 16:30 UTC request, where
-restricting free_rows_of_held to objects already held was checked to give the right
-explanation on the demo's detections). The test is a strict xfail until that is fixed, so it
-fails (XPASS) the day the explanation comes out right.
+second runs the whole ``beliefkb demo`` (about 25 s). Until 2026-12-13 the fusion swapped the two
+look-alike cups at h01's put (free_rows_of_held lifted the resting cup's own table row when its
+carried twin's detection gave it one held pair), and the explanation read
+"h00 saw put(h01,c00,table1)"; the rule is now applied only to objects already held.
 """
 
 from __future__ import annotations
@@ -63,8 +59,6 @@ def test_true_events_explanation_names_h00_for_her_put():
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="kb/fusion swaps the twin cups at h01's put "
-                   "(request in /work/notes/fusion-changes.md, 16:30 UTC)")  # fmt: skip
 def test_demo_explanation_names_the_person_who_put_c00(tmp_path: Path):
     from perception.sim.api import build_scene
     from queries.demo_sim import DemoOptions, run_demo

@@ -109,6 +109,16 @@ def test_pick_needs_pick_after_frames_in_a_row():
 def test_free_rows_of_an_entity_held_in_another_view_are_picked():
     ent = np.array([0, 0, 1, 2, 2, 3])
     s_pair = np.array([2, 0, 0, 0, 0, 1])  # entity 0 held in one view, free in another; 3 held alone
-    assert free_rows_of_held(ent, s_pair, 4).tolist() == [1]
-    assert free_rows_of_held(ent, np.zeros(6, np.int64), 4).tolist() == []
-    assert free_rows_of_held(np.zeros(0, np.int64), np.zeros(0, np.int64), 4).tolist() == []
+    held_before = np.array([2, 0, 0, 1])
+    assert free_rows_of_held(ent, s_pair, held_before).tolist() == [1]
+    assert free_rows_of_held(ent, np.zeros(6, np.int64), held_before).tolist() == []
+    assert free_rows_of_held(np.zeros(0, np.int64), np.zeros(0, np.int64), held_before).tolist() == []
+
+
+def test_free_rows_of_an_object_at_rest_stay_on_its_surface():
+    # entity 0 rests (not held before this frame); a look-alike's carried detection gives it
+    # one held pair: its own free row is not lifted to the hand
+    ent = np.array([0, 0, 1])
+    s_pair = np.array([1, 0, 0])
+    assert free_rows_of_held(ent, s_pair, np.array([0, 0])).tolist() == []
+    assert free_rows_of_held(ent, s_pair, np.array([1, 0])).tolist() == [1]
