@@ -178,9 +178,9 @@ def _smooth(runs: list[StateRun], min_frames: int, noop_frames: int, settle_fram
 
     runs = merge(runs)
     runs = merge([r for r in runs if r.end - r.start >= min_frames] or runs)
-    runs = merge([_unhold(runs, i, noop_frames) for i in range(len(runs))])
+    runs = merge([_absorb(runs, i, noop_frames, "held", "at") for i in range(len(runs))])
     runs = merge([_settle(runs, i, settle_frames) for i in range(len(runs))])
-    return _one_holder(merge([_rehold(runs, i, noop_frames) for i in range(len(runs))]))
+    return _one_holder(merge([_absorb(runs, i, noop_frames, "at", "held") for i in range(len(runs))]))
 
 
 def _one_holder(runs: list[StateRun]) -> list[StateRun]:
@@ -210,34 +210,24 @@ def _one_holder(runs: list[StateRun]) -> list[StateRun]:
     return out
 
 
-def _unhold(runs: list[StateRun], i: int, noop_frames: int) -> StateRun:
-    """A short held run between two runs at the same place is a person passing by (the
-    object never left): it becomes part of the surrounding ``at`` run."""
-    r = runs[i]
-    if (r.relation != "held" or noop_frames <= 0 or r.end - r.start >= noop_frames
-            or not 0 < i < len(runs) - 1):
-        return r
-    before, after = runs[i - 1], runs[i + 1]
-    if before.relation == after.relation == "at" and before.value == after.value:
-        return StateRun(r.entity, "at", before.value, r.start, r.end)
-    return r
+def _absorb(runs: list[StateRun], i: int, noop_frames: int, inner: str, outer: str) -> StateRun:
+    """A short ``inner`` run between two equal ``outer`` runs moved nothing: it joins them.
 
-
-def _rehold(runs: list[StateRun], i: int, noop_frames: int) -> StateRun:
-    """A short ``at`` run between two runs held by the same agent is a put and take back that
-    moved nothing (a tracker's flicker beside a surface): it becomes part of the held run.
+    ``inner="held", outer="at"``: a person passing by (the object never left the place).
+    ``inner="at", outer="held"``: a put and take back by one holder (a tracker's flicker
+    beside a surface).
 
     >>> rs = [StateRun(0, "held", "a", 0, 50), StateRun(0, "at", "t", 50, 62), StateRun(0, "held", "a", 62, 90)]
-    >>> _rehold(rs, 1, 30)
+    >>> _absorb(rs, 1, 30, "at", "held")
     StateRun(entity=0, relation='held', value='a', start=50, end=62)
     """
     r = runs[i]
-    if (r.relation != "at" or noop_frames <= 0 or r.end - r.start >= noop_frames
+    if (r.relation != inner or noop_frames <= 0 or r.end - r.start >= noop_frames
             or not 0 < i < len(runs) - 1):
         return r
     before, after = runs[i - 1], runs[i + 1]
-    if before.relation == after.relation == "held" and before.value == after.value:
-        return StateRun(r.entity, "held", before.value, r.start, r.end)
+    if before.relation == after.relation == outer and before.value == after.value:
+        return StateRun(r.entity, outer, before.value, r.start, r.end)
     return r
 
 
