@@ -28,7 +28,6 @@ from __future__ import annotations
 
 import logging
 from collections.abc import Sequence
-from dataclasses import dataclass
 
 import numpy as np
 
@@ -37,6 +36,7 @@ from kb.fusion.batch import CameraRig, ViewBatch, stack_views
 from kb.fusion.config import FusionConfig
 from kb.fusion.costs import CostInputs, agent_cost, object_cost
 from kb.fusion.duplicates import DuplicateRules
+from kb.fusion.entities import Entities, FusionResult
 from kb.fusion.heldby import HeldByRules, free_rows_of_held
 from kb.fusion.identity import appearance_gate, reidentify
 from kb.fusion.proposal_terms import ProposalTerms, chunk_terms
@@ -80,88 +80,6 @@ def _pooled_sums(like: np.ndarray, ids: np.ndarray, feat: np.ndarray) -> np.ndar
     return np.bincount(flat, weights=feat.reshape(-1), minlength=n * width).reshape(n, width)
 
 
-class _Entities:
-    """Struct of arrays over the joint entities of one kind (objects or agents)."""
-
-    def __init__(self, n_attr: int) -> None:
-        self.pos = np.zeros((0, 3))
-        self.feat: np.ndarray | None = None
-        self.attr = np.zeros((0, n_attr), dtype=np.int64)
-        self.holder = np.zeros(0, dtype=np.int64)
-        self.missing = np.zeros(0, dtype=np.int64)
-        self.hits = np.zeros(0, dtype=np.int64)  # frames with at least one proposal
-        self.alive = np.zeros(0, dtype=bool)
-        self.taker = np.zeros(0, dtype=np.int64)  # agent near when it vanished (+1), 0 none
-        self.origin = np.zeros((0, 3))  # where a held object was taken from (NaN: unknown / free)
-        self.clear_miss = np.zeros(0, dtype=np.int64)  # missing frames with a clear (unoccluded) view
-        self.alias = np.zeros(0, dtype=np.int64)  # the entity each was merged into (itself if none)
-        self.born = np.zeros(0, dtype=np.int64)  # frame of birth
-        self.votes: np.ndarray | None = None  # (N, K, C) faded sums of attribute class probabilities
-        self.rest = np.zeros(0, dtype=np.int64)  # consecutive frames a held object was seen at rest
-        self.pick = np.zeros(0, dtype=np.int64)  # consecutive frames a free object's pairs voted held
-        self.seen_at = np.zeros((0, 3))  # position when last seen
-        self.first = np.zeros((0, 3))  # position at birth
-
-    def __len__(self) -> int:
-        return len(self.pos)
-
-    def add(self, pos: np.ndarray, feat: np.ndarray, attr: np.ndarray, frame: int = 0) -> np.ndarray:
-        first = len(self.pos)
-        self.born = np.concatenate([self.born, np.full(len(pos), frame, dtype=np.int64)])
-        self.rest = np.concatenate([self.rest, np.zeros(len(pos), dtype=np.int64)])
-        self.pick = np.concatenate([self.pick, np.zeros(len(pos), dtype=np.int64)])
-        self.seen_at = np.concatenate([self.seen_at, pos])
-        self.first = np.concatenate([self.first, pos])
-        self.pos = np.concatenate([self.pos, pos])
-        self.feat = feat.copy() if self.feat is None else np.concatenate([self.feat, feat])
-        self.attr = np.concatenate([self.attr, attr.reshape(len(pos), self.attr.shape[1])])
-        self.holder = np.concatenate([self.holder, np.zeros(len(pos), dtype=np.int64)])
-        self.missing = np.concatenate([self.missing, np.zeros(len(pos), dtype=np.int64)])
-        self.hits = np.concatenate([self.hits, np.ones(len(pos), dtype=np.int64)])
-        self.alive = np.concatenate([self.alive, np.ones(len(pos), dtype=bool)])
-        self.taker = np.concatenate([self.taker, np.zeros(len(pos), dtype=np.int64)])
-        self.origin = np.concatenate([self.origin, np.full((len(pos), 3), np.nan)])
-        self.clear_miss = np.concatenate([self.clear_miss, np.zeros(len(pos), dtype=np.int64)])
-        self.alias = np.concatenate([self.alias, first + np.arange(len(pos))])
-        return first + np.arange(len(pos))
-
-    def prune(self, confirm_hits: int) -> None:
-        """An entity not yet seen in ``confirm_hits`` frames dies at its first miss."""
-        young = self.hits < confirm_hits
-        if np.count_nonzero(young):
-            self.alive &= ~(young & (self.missing > 0))
-
-
-@dataclass(frozen=True, slots=True)
-class FusionResult:
-    """Joint tracks and the per-view assignment of every proposal.
-
-    Attributes
-    ----------
-    frame, entity : numpy.ndarray
-        (R,) int64 frame and object index of each joint-track row (one per live object per
-        frame; an object deleted as a spurious birth has rows only while it lived).
-    position : numpy.ndarray
-        (R, 3) float64 world position, metres.
-    holder : numpy.ndarray
-        (R,) int64 ``s``: 0 = free, ``j`` = held by agent ``j - 1``.
-    agent_frame, agent, agent_position : numpy.ndarray
-        The same for agents ((Q,), (Q,), (Q, 3)).
-    assigned : numpy.ndarray
-        (P, 5) int64 rows ``view, frame, kind (0 object, 1 agent), proposal, entity`` of
-        the proposals given to confirmed entities.
-    """
-
-    frame: np.ndarray
-    entity: np.ndarray
-    position: np.ndarray
-    holder: np.ndarray
-    agent_frame: np.ndarray
-    agent: np.ndarray
-    agent_position: np.ndarray
-    assigned: np.ndarray
-
-
 class JointFusion(HeldByRules, DuplicateRules):
     """Incremental fusion of synchronised views; call :meth:`step` once per frame.
 
@@ -172,8 +90,8 @@ class JointFusion(HeldByRules, DuplicateRules):
     def __init__(self, cameras: Sequence[object], config: FusionConfig, n_attr: int = 0) -> None:
         self.rig = CameraRig(cameras)
         self.cfg = config
-        self.objects = _Entities(n_attr)
-        self.agents = _Entities(0)
+        self.objects = Entities(n_attr)
+        self.agents = Entities(0)
         self._rows: list[tuple[int, np.ndarray, np.ndarray, np.ndarray]] = []
         self._agent_rows: list[tuple[int, np.ndarray, np.ndarray]] = []
         self._assigned: list[np.ndarray] = []
@@ -295,7 +213,7 @@ class JointFusion(HeldByRules, DuplicateRules):
                 self._vote_attributes(ids, tuple(p[props] for p in batch.attr_prob))
         return self._update(ents, ids, pos, batch.feature[props])
 
-    def _visible(self, ents: _Entities) -> np.ndarray:
+    def _visible(self, ents: Entities) -> np.ndarray:
         """(V, N) :meth:`CameraRig.visible` of the entities; objects reuse the last projection if none moved."""
         if ents is self.objects and self._projected is not None:
             pos, vis = self._projected
@@ -380,7 +298,7 @@ class JointFusion(HeldByRules, DuplicateRules):
         self.objects.origin[picked] = self.objects.pos[picked]
         holder[seen] = held_votes[seen]
 
-    def _reid(self, ents: _Entities, kind: int, batch: ViewBatch, pairs: np.ndarray,
+    def _reid(self, ents: Entities, kind: int, batch: ViewBatch, pairs: np.ndarray,
               cols: np.ndarray, world: np.ndarray) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
         """Unmatched proposals re-identified by appearance as unseen entities (before births).
 
@@ -421,7 +339,7 @@ class JointFusion(HeldByRules, DuplicateRules):
 
     def _births(
         self,
-        ents: _Entities,
+        ents: Entities,
         batch: ViewBatch,
         world: np.ndarray,
         cols: np.ndarray,
@@ -452,7 +370,7 @@ class JointFusion(HeldByRules, DuplicateRules):
         return out
 
     def _update(
-        self, ents: _Entities, ids: np.ndarray, pos: np.ndarray, feat: np.ndarray
+        self, ents: Entities, ids: np.ndarray, pos: np.ndarray, feat: np.ndarray
     ) -> np.ndarray:
         """Average positions and mean-pool features over views; returns the (N,) seen mask."""
         count = np.bincount(ids, minlength=len(ents)).astype(np.float64)
