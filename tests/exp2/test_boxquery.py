@@ -198,3 +198,29 @@ def test_detected_on_finds_a_lookalike_detection_on_the_place() -> None:
     assert max(iou(box, tuple(vt.obj_box[f, o])) for o in on_table) > 0.5
     # no detection of that look on a place without such a cup
     assert qa._detected_on({"colour": "red", "material": c01.attr("material"), "kind": "cup"}, "box1", f) is None
+
+
+def test_loose_match_votes_the_entity_of_low_iou_detections_nearby(sally) -> None:
+    """locate_object's last resort: detections a few frames away overlapping the query box only
+    loosely (IoU above LOOSE_IOU, below MATCH_IOU) vote for the entity they were given."""
+    from dataclasses import replace
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from queries.boxquery import LOOSE_IOU, MATCH_IOU, WINDOW
+
+    parse = parse_from_truth(sally)
+    e = next(i for i, n in enumerate(parse.names) if n)
+    frames = np.array([100, 103, 103, 130], dtype=np.int64)  # 130 is outside the window
+    boxes = np.array([[5, 10, 20, 20], [10, 10, 20, 20], [200, 200, 20, 20], [10, 10, 20, 20]], dtype=np.float64)
+    table = SimpleNamespace(frame=frames, box=boxes)
+    # detection p of each frame (its index among that frame's rows) -> entity
+    assigned = np.array([[0, 100, 0, 0, e], [0, 103, 0, 0, e], [0, 103, 0, 1, e + 1], [0, 130, 0, 0, e]])
+    qa = BoxQA(sally.world, replace(parse, assigned=assigned), [table])
+    query = (22.0, 10.0, 20.0, 20.0)  # IoU 0.25 with the frame-103 box, 0.08 with the frame-100 one
+    assert LOOSE_IOU < iou(query, tuple(boxes[1])) <= MATCH_IOU
+    assert iou(query, tuple(boxes[0])) <= LOOSE_IOU
+    assert qa._loose_match(0, 103 + WINDOW, query) == parse.names[e]
+    assert qa._loose_match(0, 103 + WINDOW + 1, query) is None  # out of reach of every detection
+    assert qa._loose_match(0, 103, (300.0, 300.0, 5.0, 5.0)) is None  # overlaps nothing
