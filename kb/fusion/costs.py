@@ -131,6 +131,17 @@ def agent_cost(x: CostInputs, cfg: FusionConfig):  # type: ignore[no-untyped-def
     return cost, world, p.new, tolerance, appearance
 
 
+def _within_band(s: np.ndarray, cz: np.ndarray, dz: np.ndarray, z_lo: np.ndarray, z_hi: np.ndarray) -> np.ndarray:
+    """Ray parameters ``s`` clipped to where the ray (height ``cz + s dz``) is between ``z_lo`` and
+    ``z_hi`` in front of the camera (``s >= 0``); NaN where it never is or the band is empty.
+    Every argument broadcasts against ``s``."""
+    s_a = _quiet_divide(z_lo - cz, dz)
+    s_b = _quiet_divide(z_hi - cz, dz)
+    lo = np.maximum(np.fmin(s_a, s_b), 0.0)
+    hi = np.fmax(s_a, s_b)
+    return np.where((hi > lo) & (z_lo <= z_hi), np.clip(s, lo, hi), np.nan)
+
+
 def ray_points(c: np.ndarray, d: np.ndarray, e: np.ndarray, z_lo: np.ndarray, z_hi: np.ndarray) -> np.ndarray:
     """(N, M, 3) the point of each ray nearest each expected position, within a height band.
 
@@ -143,11 +154,7 @@ def ray_points(c: np.ndarray, d: np.ndarray, e: np.ndarray, z_lo: np.ndarray, z_
     """
     dd = np.einsum("ij,ij->i", d, d)
     s = (e @ d.T - np.einsum("ij,ij->i", c, d)[None, :]) / np.maximum(dd, 1e-12)[None, :]
-    s_a = _quiet_divide(z_lo[:, None] - c[None, :, 2], d[None, :, 2])
-    s_b = _quiet_divide(z_hi[:, None] - c[None, :, 2], d[None, :, 2])
-    lo = np.maximum(np.fmin(s_a, s_b), 0.0)
-    hi = np.fmax(s_a, s_b)
-    s = np.where((hi > lo) & (z_lo <= z_hi)[:, None], np.clip(s, lo, hi), np.nan)
+    s = _within_band(s, c[None, :, 2], d[None, :, 2], z_lo[:, None], z_hi[:, None])
     return c[None, :, :] + s[:, :, None] * d[None, :, :]
 
 
@@ -155,13 +162,7 @@ def _pair_points(c: np.ndarray, d: np.ndarray, e: np.ndarray, z_lo: np.ndarray, 
     """(P, 3) :func:`ray_points` of pairs: ray p (``c``, ``d`` (P, 3)) against position ``e[p]`` and band p."""
     dd = np.einsum("ij,ij->i", d, d)
     s = np.einsum("ij,ij->i", e - c, d) / np.maximum(dd, 1e-12)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        s_a = (z_lo - c[:, 2]) / d[:, 2]
-        s_b = (z_hi - c[:, 2]) / d[:, 2]
-    lo = np.maximum(np.fmin(s_a, s_b), 0.0)
-    hi = np.fmax(s_a, s_b)
-    s = np.where((hi > lo) & (z_lo <= z_hi), np.clip(s, lo, hi), np.nan)
-    return c + s[:, None] * d
+    return c + _within_band(s, c[:, 2], d[:, 2], z_lo, z_hi)[:, None] * d
 
 
 def held_band(cfg: FusionConfig, expected: np.ndarray, missing: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
