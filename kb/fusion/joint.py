@@ -65,6 +65,12 @@ def _limited_step(prev: np.ndarray, new: np.ndarray, limit: np.ndarray) -> np.nd
     return out
 
 
+def _too_different(e_a: np.ndarray | None, gate: float) -> np.ndarray | None:
+    """:func:`kb.fusion.identity.appearance_gate`'s mask from the E_A (N, M) the cost already
+    computed (no second cdist of the features); None without features or with ``gate <= 0``."""
+    return None if e_a is None or gate <= 0 else e_a > gate
+
+
 def _pooled_sums(like: np.ndarray, ids: np.ndarray, feat: np.ndarray) -> np.ndarray:
     """(N, D) sums of the feature rows ``feat`` (P, D) given to entities ``ids`` (P,), ``like`` (N, D).
 
@@ -150,16 +156,12 @@ class JointFusion(HeldByRules, DuplicateRules):
         if kind:
             cost, world, new, tolerance, e_a = agent_cost(inputs, self.cfg)
             state = world_held = oc = None
-            # E_A as computed for the cost: appearance_gate's mask without a second cdist
-            gate = self.cfg.agent_appearance_gate
-            far = None if e_a is None or gate <= 0 else e_a > gate
+            far = _too_different(e_a, self.cfg.agent_appearance_gate)
         else:
             oc = object_cost(inputs, self.cfg)
             cost, world, new, tolerance = oc.cost, oc.world_free, oc.new, oc.tolerance
             state, world_held = oc.state, oc.world_held
-            # E_A as computed for the cost: appearance_gate's mask without a second cdist
-            gate = self.cfg.appearance_gate
-            far = None if oc.appearance is None or gate <= 0 else oc.appearance > gate
+            far = _too_different(oc.appearance, self.cfg.appearance_gate)
         cost[~ents.alive] = np.inf
         if far is not None:
             cost[far] = np.inf
@@ -265,8 +267,8 @@ class JointFusion(HeldByRules, DuplicateRules):
         for e, v in zip(ent_m.tolist(), view_m.tolist(), strict=True):
             in_view[pos_of[e]] |= batch.view[cols] == v
         dist[in_view | ~(dist <= self.cfg.ray_join)] = np.inf
-        far = appearance_gate(None if self.objects.feat is None else self.objects.feat[cand], batch.feature[cols],
-                              self.cfg.appearance_gate)  # fmt: skip
+        far = _too_different(None if oc.appearance is None else oc.appearance[np.ix_(cand, cols)],
+                             self.cfg.appearance_gate)  # fmt: skip
         if far is not None:
             dist[far] = np.inf
         if not np.isfinite(dist).any():

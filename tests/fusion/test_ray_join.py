@@ -9,6 +9,7 @@ import pytest
 
 from kb.fusion.batch import ViewBatch
 from kb.fusion.config import FusionConfig
+from kb.fusion.energies import appearance_energy
 from kb.fusion.joint import JointFusion
 
 from .test_joint import CAMERAS
@@ -25,7 +26,8 @@ def _setup(feat_b=(1.0, 0.0), offset=0.0, view_b=1):
                       feature=np.array([[1.0, 0.0], list(feat_b)]), attr_prob=(), index=np.arange(2))  # fmt: skip
     target = CUP + np.array([0.0, offset, 0.0])
     oc = SimpleNamespace(centre=np.array([[1.0, -2.5, 2.2], CAM]),
-                         ray=np.array([CUP - [1.0, -2.5, 2.2], 2.0 * (target - CAM)]))  # fmt: skip
+                         ray=np.array([CUP - [1.0, -2.5, 2.2], 2.0 * (target - CAM)]),
+                         appearance=appearance_energy(fusion.objects.feat, batch.feature))  # E_A as object_cost gives it  # fmt: skip
     return fusion, batch, oc
 
 
