@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from kb.fusion.states import UNKNOWN, StateRun
+from kb.fusion.states import UNKNOWN, StateRun, merge_runs
 from kb.model import Event, ObjectSpec, PlaceSpec, Scenario, Term
 
 log = logging.getLogger(__name__)
@@ -166,21 +166,11 @@ def _agent_events(parsed: ParsedScene, min_frames: int) -> tuple[list[Term], lis
 def _smooth(runs: list[StateRun], min_frames: int, noop_frames: int, settle_frames: int = 0) -> list[StateRun]:
     """Merge equal neighbours, drop runs shorter than ``min_frames`` (all kept if all are
     short), merge again."""
-
-    def merge(rs: list[StateRun]) -> list[StateRun]:
-        out: list[StateRun] = []
-        for r in rs:
-            if out and (out[-1].relation, out[-1].value) == (r.relation, r.value):
-                out[-1] = StateRun(r.entity, r.relation, r.value, out[-1].start, r.end)
-            else:
-                out.append(r)
-        return out
-
-    runs = merge(runs)
-    runs = merge([r for r in runs if r.end - r.start >= min_frames] or runs)
-    runs = merge([_absorb(runs, i, noop_frames, "held", "at") for i in range(len(runs))])
-    runs = merge([_settle(runs, i, settle_frames) for i in range(len(runs))])
-    return _one_holder(merge([_absorb(runs, i, noop_frames, "at", "held") for i in range(len(runs))]))
+    runs = merge_runs(runs)
+    runs = merge_runs([r for r in runs if r.end - r.start >= min_frames] or runs)
+    runs = merge_runs([_absorb(runs, i, noop_frames, "held", "at") for i in range(len(runs))])
+    runs = merge_runs([_settle(runs, i, settle_frames) for i in range(len(runs))])
+    return _one_holder(merge_runs([_absorb(runs, i, noop_frames, "at", "held") for i in range(len(runs))]))
 
 
 def _one_holder(runs: list[StateRun]) -> list[StateRun]:

@@ -29,7 +29,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from kb.fusion.states import UNKNOWN, StateRun
+from kb.fusion.states import UNKNOWN, StateRun, merge_runs
 
 log = logging.getLogger(__name__)
 
@@ -48,14 +48,7 @@ FLICKER = 10
 
 def _clean(runs: list[StateRun]) -> list[StateRun]:
     """Runs of one entity without ``unknown`` and flicker, equal neighbours merged."""
-    keep = [r for r in runs if not (r.relation == "at" and r.value == UNKNOWN) and r.end - r.start >= FLICKER]
-    out: list[StateRun] = []
-    for r in keep:
-        if out and (out[-1].relation, out[-1].value) == (r.relation, r.value):
-            out[-1] = replace(out[-1], end=r.end)
-        else:
-            out.append(r)
-    return out
+    return merge_runs([r for r in runs if not (r.relation == "at" and r.value == UNKNOWN) and r.end - r.start >= FLICKER])
 
 
 def _held_at(runs: list[StateRun], agent: str, frame: int) -> bool:

@@ -20,7 +20,7 @@ from kb.graph import intervals
 
 log = logging.getLogger(__name__)
 
-__all__ = ["Place", "StateRun", "place_of", "state_runs"]
+__all__ = ["Place", "StateRun", "merge_runs", "place_of", "state_runs"]
 
 #: Value of ``at`` when an object rests on no known place.
 UNKNOWN = "unknown"
@@ -50,6 +50,21 @@ class StateRun:
     value: str
     start: int
     end: int
+
+
+def merge_runs(runs: Sequence[StateRun]) -> list[StateRun]:
+    """One entity's time-ordered ``runs`` with neighbours of equal state joined into one run.
+
+    >>> merge_runs([StateRun(0, "at", "t", 0, 5), StateRun(0, "at", "t", 5, 9), StateRun(0, "held", "a", 9, 12)])
+    [StateRun(entity=0, relation='at', value='t', start=0, end=9), StateRun(entity=0, relation='held', value='a', start=9, end=12)]
+    """
+    out: list[StateRun] = []
+    for r in runs:
+        if out and (out[-1].relation, out[-1].value) == (r.relation, r.value):
+            out[-1] = StateRun(r.entity, r.relation, r.value, out[-1].start, r.end)
+        else:
+            out.append(r)
+    return out
 
 
 def place_of(position: np.ndarray, places: Sequence[Place], tolerance: float = 0.15) -> np.ndarray:
