@@ -146,14 +146,10 @@ class BoxQA(HelpingQueries):
         ``frame``, counted twice; > ``NEAR_IOU`` up to ``WINDOW`` frames away), else the joint
         object whose projection is nearest the box's bottom centre (within ``GATE_PX``), else
         :meth:`_loose_match`."""
-        votes: dict[str, int] = {}
-        for dt in range(-WINDOW, WINDOW + 1):
-            # robust to a missed or misassigned detection at t_o: the box a few frames away
-            e = self._by_detection(self.detections, 0, view, frame + dt, box, MATCH_IOU if dt == 0 else NEAR_IOU)
-            if e is not None and e < len(self.parse.names) and self.parse.names[e]:
-                votes[self.parse.names[e]] = votes.get(self.parse.names[e], 0) + (2 if dt == 0 else 1)
-        if votes:
-            return max(sorted(votes), key=lambda n: votes[n])
+        # robust to a missed or misassigned detection at t_o: the box a few frames away
+        voted = self._voted(self.detections, 0, self.parse.names, view, frame, box, WINDOW, MATCH_IOU, NEAR_IOU, 2)
+        if voted is not None:
+            return voted
         ent, pos, _ = self.parse.objects_at(frame)
         if len(ent):
             uv, ok = self._project(view, pos)
@@ -167,11 +163,18 @@ class BoxQA(HelpingQueries):
         """Last resort of :meth:`locate_object`: the entity most often given a detection of IoU >
         ``LOOSE_IOU`` with the box in the ``WINDOW`` frames either side (an object carried in a
         hand moves between frames and the detection at ``t_o`` may be missed)."""
+        return self._voted(self.detections, 0, self.parse.names, view, frame, box, WINDOW, LOOSE_IOU, LOOSE_IOU, 1)
+
+    def _voted(self, tables, kind: int, names: tuple[str, ...], view: int, frame: int, box,  # type: ignore[no-untyped-def]
+               window: int, iou_at: float, iou_near: float, weight_at: int) -> str | None:
+        """The named entity most often given a detection matching ``box`` in the ``window``
+        frames either side of ``frame`` (IoU > ``iou_at`` at ``frame``, counted ``weight_at``
+        times; > ``iou_near`` elsewhere, counted once); ties to the first name; None if none."""
         votes: dict[str, int] = {}
-        for dt in range(-WINDOW, WINDOW + 1):
-            e = self._by_detection(self.detections, 0, view, frame + dt, box, LOOSE_IOU)
-            if e is not None and e < len(self.parse.names) and self.parse.names[e]:
-                votes[self.parse.names[e]] = votes.get(self.parse.names[e], 0) + 1
+        for dt in range(-window, window + 1):
+            e = self._by_detection(tables, kind, view, frame + dt, box, iou_at if dt == 0 else iou_near)
+            if e is not None and e < len(names) and names[e]:
+                votes[names[e]] = votes.get(names[e], 0) + (weight_at if dt == 0 else 1)
         return max(sorted(votes), key=lambda n: votes[n]) if votes else None
 
     def locate_agent(self, view: int, frame: int, box) -> str | None:  # type: ignore[no-untyped-def]
@@ -179,13 +182,10 @@ class BoxQA(HelpingQueries):
         ``frame``, counted twice; > ``NEAR_IOU`` up to ``AGENT_WINDOW`` frames away), else the
         joint agent in the view's room whose hip point (``HIP_Z`` above its floor position)
         projects nearest the box centre (robust to boxes clipped by the image)."""
-        votes: dict[str, int] = {}
-        for dt in range(-AGENT_WINDOW, AGENT_WINDOW + 1):  # as for objects (locate_object)
-            e = self._by_detection(self.poses, 1, view, frame + dt, box, MATCH_IOU if dt == 0 else NEAR_IOU)
-            if e is not None and e < len(self.parse.agent_names) and self.parse.agent_names[e]:
-                votes[self.parse.agent_names[e]] = votes.get(self.parse.agent_names[e], 0) + (2 if dt == 0 else 1)
-        if votes:
-            return max(sorted(votes), key=lambda n: votes[n])
+        voted = self._voted(self.poses, 1, self.parse.agent_names, view, frame, box, AGENT_WINDOW, MATCH_IOU,
+                            NEAR_IOU, 2)  # fmt: skip
+        if voted is not None:
+            return voted
         ag, pos = self.parse.agents_at(frame)
         keep = np.array([bool(self.parse.agent_names[a]) for a in ag], dtype=bool)
         ag, pos = ag[keep], pos[keep].copy()
