@@ -99,6 +99,11 @@ def unseen_puts(runs: list[StateRun], res, regions: list[Place]) -> list[StateRu
     return out
 
 
+def _floor(regions: list[Place]) -> list[Place]:
+    """The floor containers among ``regions`` (lower than ``FLOOR_Z``)."""
+    return [p for p in regions if p.z < FLOOR_Z]
+
+
 def _nearest_place(xy: np.ndarray, regions: list[Place], reach: float = PUT_REACH) -> str | None:
     d = region_distance(xy[None, :2], np.array([[p.x0, p.y0, p.x1, p.y1] for p in regions], dtype=np.float64))[0]
     best = int(d.argmin())
@@ -108,7 +113,7 @@ def _nearest_place(xy: np.ndarray, regions: list[Place], reach: float = PUT_REAC
 def _put_place(xy: np.ndarray, regions: list[Place]) -> str | None:
     """Where an object last seen at ``xy`` was put unseen: the nearest place within
     ``PUT_REACH``, else the nearest floor container within ``FLOOR_REACH``."""
-    floor = [p for p in regions if p.z < FLOOR_Z]
+    floor = _floor(regions)
     near = _nearest_place(xy, regions)
     return near if near is not None or not floor else _nearest_place(xy, floor, FLOOR_REACH)
 
@@ -143,7 +148,7 @@ def _split_held(run: StateRun, res, obj_frames: np.ndarray, holder_frames: np.nd
     seen = obj_frames[(obj_frames >= run.start) & (obj_frames < run.end)]
     if len(seen) == 0:
         return [run]
-    floor = [p for p in regions if p.z < FLOOR_Z]
+    floor = _floor(regions)
     out, cur, holder = [], run.start, run.value
     for a, b in zip(seen.tolist(), [*seen[1:].tolist(), run.end], strict=True):
         if b - a - 1 < UNSEEN_FRAMES:
@@ -196,7 +201,7 @@ def _still_inside(out: list[StateRun], run: StateRun, res, obj_frames: np.ndarra
     (the ``at`` run in ``out`` is extended), then held by the agent nearest it; returns the
     held part (the run unchanged otherwise)."""
     prev = out[-1]
-    floor = {p.name for p in regions if p.z < FLOOR_Z}
+    floor = {p.name for p in _floor(regions)}
     seen = obj_frames[(obj_frames >= run.start) & (obj_frames < run.end)]
     first = int(seen[0]) if len(seen) else run.end
     if prev.relation != "at" or prev.value not in floor or first - run.start < UNSEEN_FRAMES:
@@ -213,7 +218,7 @@ def unseen_origins(runs: list[StateRun], res, regions: list[Place]) -> list[Stat
     """``runs`` with an ``at`` run on a floor container before objects born held next to one
     (held from their first frame, or after a flicker of under ``BIRTH_FLICKER`` frames: the
     fusion's first estimate of an object seen in a hand may land on a surface)."""
-    floor = [p for p in regions if p.z < FLOOR_Z]
+    floor = _floor(regions)
     out: list[StateRun] = []
     born = -1
     for i, r in enumerate(runs):
